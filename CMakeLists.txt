@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(gantry_loads VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(GANTRY_BUILD_TESTS "Build the tests" ON)
+option(GANTRY_BUILD_BENCH "Build the benchmarks" OFF)
+
+# every dependency comes from a Debian package (see README)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(GANTRY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# the embedded GUDEL FP 4 reference scenario, compiled in as a string
+set(FP4_TOML ${CMAKE_CURRENT_SOURCE_DIR}/data/fp4.toml)
+set(FP4_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/fp4_embedded.cpp)
+add_custom_command(
+  OUTPUT ${FP4_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${FP4_TOML} -DOUTPUT=${FP4_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${FP4_TOML} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding data/fp4.toml")
+
+add_library(gantry_loads
+  src/core/error.cpp
+  src/model/model.cpp
+  src/model/shape.cpp
+  src/model/finalize.cpp
+  src/io/units.cpp
+  src/io/toml_reader.cpp
+  src/io/scenario.cpp
+  src/io/scheme.cpp
+  src/io/writer.cpp
+  src/io/reference.cpp
+  src/loads/kinematics.cpp
+  src/loads/body_loads.cpp
+  src/loads/centre_loads.cpp
+  src/loads/roller_solver.cpp
+  src/loads/distribution.cpp
+  src/loads/evaluate.cpp
+  src/loads/paper_method.cpp
+  src/loads/paper_input.cpp
+  src/cli/cli_state.cpp
+  src/cli/output.cpp
+  ${FP4_CPP})
+add_library(gantry::loads ALIAS gantry_loads)
+target_include_directories(gantry_loads PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_options(gantry_loads PRIVATE ${GANTRY_WARNINGS})
+target_compile_features(gantry_loads PUBLIC cxx_std_20)
+
+add_executable(gantry apps/gantry/main.cpp)
+target_link_libraries(gantry PRIVATE gantry::loads CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(gantry PRIVATE ${GANTRY_WARNINGS})
+
+if(GANTRY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()
+if(GANTRY_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,127 @@
+// The gantry command: parse, compile, compute, present. Exit codes: 0 ok, 1 a component fails its
+// check, 2 bad input, 3 internal error.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "gantry/gantry.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 3;
+
+gantry::Model load(const std::string& file) {
+  return file.empty() ? gantry::load_reference() : gantry::load_scenario_file(file);
+}
+
+void emit(const std::string& text, const std::string& output) {
+  if (output.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
+  else gantry::write_file_atomically(output, text);
+}
+
+struct LoadsOptions {
+  std::string file, output, method = "corrected", format = "table", payload = "on";
+  gantry::StateOptions state;
+};
+
+gantry::Format format_of(const std::string& name) {
+  if (name == "json") return gantry::Format::json;
+  if (name == "csv") return gantry::Format::csv;
+  return gantry::Format::table;
+}
+
+// warnings of one corrected evaluation: lift-off and tipping
+void collect_warnings(const gantry::Model& model, const gantry::Data& data, std::vector<std::string>& warnings) {
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const auto& axis = model.axes[k];
+    for (size_t i = 0; i < axis.rollers.size(); ++i)
+      if (data.axis[k].rollers[i].lift_off)
+        warnings.push_back(fmt::format("warning: roller {} of axis {} lifts off", axis.rollers[i].name, axis.name));
+    if (!data.axis[k].balanced)
+      warnings.push_back(fmt::format("warning: the rollers of axis {} cannot hold the load: the moving element tips", axis.name));
+  }
+}
+
+int run_loads(const LoadsOptions& o) {
+  const gantry::Model model = load(o.file);
+  std::vector<std::string> warnings = model.warnings;
+  gantry::StateOptions so = o.state;
+  so.payload = o.payload == "on";
+  gantry::State state;
+  try {
+    state = gantry::parse_state(model, so, warnings);
+  } catch (const std::invalid_argument& e) {
+    throw gantry::InputError({"gantry loads", 0, 0}, e.what());
+  }
+  std::string text;
+  if (o.method == "paper") {
+    const gantry::PaperSetup setup = gantry::paper_setup(model, state);
+    text = gantry::format_paper(model, state, setup, gantry::paper_loads(setup.input), format_of(o.format), warnings);
+    for (const std::string& n : setup.notes) warnings.push_back("note: " + n);
+  } else {
+    gantry::Data data(model);
+    gantry::evaluate_loads(model, state, data);
+    collect_warnings(model, data, warnings);
+    text = gantry::format_loads(model, state, data, format_of(o.format), warnings);
+  }
+  emit(text, o.output);
+  for (const std::string& w : warnings) std::cerr << w << "\n";
+  return 0;
+}
+
+int run_example(bool general, const std::string& output) {
+  if (general) emit(gantry::general_form_toml(gantry::load_reference()), output);
+  else emit(std::string(gantry::embedded_fp4_toml()), output);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gantry: gravitational and inertial loads on the axes of gantry robots (Nicolescu & Coman's method)"};
+  app.require_subcommand(1);
+
+  LoadsOptions lo;
+  CLI::App* loads = app.add_subcommand("loads", "Loads at the calculus centres, on the drives and on the rollers");
+  loads->add_option("file", lo.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
+  loads->add_option("--at", lo.state.at, "Positions from the reference pose, e.g. X=1200mm,Z=-500mm,C=90deg (others 0)");
+  loads->add_option("--accel", lo.state.accel,
+                    "Accelerations: + or - (the axis' limit), 0, or a value, e.g. X=+,Y=-,Z=2m/s^2 (others +)");
+  loads->add_option("--vel", lo.state.vel, "Velocities, e.g. C=2rad/s (others 0)");
+  loads->add_option("--method", lo.method, "corrected (first principles, default) or paper (the printed formulas)")
+      ->check(CLI::IsMember({"corrected", "paper"}));
+  loads->add_option("--format", lo.format, "table (default), json or csv")->check(CLI::IsMember({"table", "json", "csv"}));
+  loads->add_option("--payload", lo.payload, "on (default) or off: the payload bodies present or absent")
+      ->check(CLI::IsMember({"on", "off"}));
+  loads->add_option("-o,--output", lo.output, "Write to this file instead of standard output");
+
+  bool general = false;
+  std::string example_output;
+  CLI::App* example = app.add_subcommand("example", "Print the embedded GUDEL FP 4 reference scenario");
+  example->add_flag("--general", general, "In the general form ([[axis]], [[body]]) instead of the paper's [scheme] form");
+  example->add_option("-o,--output", example_output, "Write to this file instead of standard output");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (*loads) return run_loads(lo);
+    if (*example) return run_example(general, example_output);
+  } catch (const gantry::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const gantry::PreconditionError& e) {
+    std::cerr << "gantry: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "gantry: error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return 0;
+}

@@ -1,0 +1,53 @@
+// The results of one evaluation, preallocated for a model; written by the algorithms of
+// gantry/loads, no behaviour of its own.
+#pragma once
+
+#include <vector>
+
+#include "gantry/core/types.hpp"
+#include "gantry/model/model.hpp"
+
+namespace gantry {
+
+struct RollerLoad {
+  double radial_N = 0;    // contact force along the roller's radial direction (>= 0 for a cam
+                          // follower, signed for a bilateral carriage) [N]
+  double axial_N = 0;     // force on the moving element along the axial direction, signed [N]
+  bool lift_off = false;  // a cam follower that carries nothing at this state
+};
+
+struct AxisLoads {
+  Vector3 p_WO = Vector3::Zero();  // calculus centre, world [m]
+  Wrench centre_load_W;            // load of the outboard bodies on the support, at the centre,
+                                   // world axes [N, N*m]
+  double drive = 0;                // force (linear) along +direction [N], or torque (rotary) about
+                                   // +direction [N*m], that the drive applies, friction excluded
+  double per_drive = 0;            // drive / count
+  double friction_N = 0;           // guide friction force magnitude (linear axes) [N]
+  Wrench guide_load_W;             // what is left for the guides after the drive, at the centre [N, N*m]
+  std::vector<RollerLoad> rollers; // (axis.rollers.size())
+  bool balanced = true;            // false: the rollers cannot hold the guide load (the member tips)
+  double unbalanced = 0;           // norm of the wrench the rollers could not balance [N or N*m]
+};
+
+struct Data {
+  // written by compute_kinematics
+  std::vector<Pose> link_pose_W;   // pose of each axis' moving element (n_axes)
+  std::vector<Vector3> omega_W;    // angular velocity of each link [rad/s] (n_axes)
+  std::vector<Vector3> alpha_W;    // angular acceleration of each link [rad/s^2] (n_axes)
+  std::vector<Vector3> v0_W;       // spatial linear velocity of each link at the world origin [m/s]
+  std::vector<Vector3> a0_W;       // its time derivative [m/s^2] (n_axes)
+  std::vector<Vector3> com_W;      // mass centre of each body [m] (n_bodies)
+  std::vector<Vector3> com_acc_W;  // acceleration of each mass centre [m/s^2] (n_bodies)
+
+  // written by compute_body_loads: gravity plus d'Alembert inertia (and external loads) of each
+  // body, reduced to the world origin [N, N*m] (n_bodies)
+  std::vector<Wrench> body_load_W;
+
+  // written by reduce_loads_to_centres (centre and centre_load) and distribute_loads (the rest)
+  std::vector<AxisLoads> axis;     // (n_axes)
+
+  explicit Data(const Model& model);
+};
+
+}  // namespace gantry

@@ -1,0 +1,14 @@
+// The last step of building a Model, whether from a file or in code: checks what the algorithms
+// rely on and derives the roller equilibrium systems.
+#pragma once
+
+#include "gantry/model/model.hpp"
+
+namespace gantry {
+
+// Normalises directions, checks sizes, indices and finite positive values (PreconditionError),
+// checks that each roller layout can carry every component of its guide load (InputError at the
+// axis' source position, naming the component), and builds Axis::guide.
+void finalize_model(Model& model);
+
+}  // namespace gantry

@@ -1,0 +1,112 @@
+// The robot as described: a serial chain of NC axes and the bodies they carry, compiled to SI
+// units with every name resolved to an index. A Model is immutable once compiled; pass it as
+// const Model&.
+//
+// Frames: every vector is given in the world frame W at the reference pose (X along axis 1, Y
+// along axis 2, Z up, gravity along -Z). A link frame coincides with W at the reference pose and
+// moves with its axis' moving element, so a vector fixed to a link keeps its reference-pose
+// coordinates in that link's frame.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gantry/core/error.hpp"
+#include "gantry/core/types.hpp"
+#include "gantry/model/roller_system.hpp"
+#include "gantry/model/shape.hpp"
+
+namespace gantry {
+
+enum class AxisKind { linear, rotary };
+
+// A guide roller (cam follower) or a profile-rail carriage of one axis. It is fixed to the same
+// link as its axis' calculus centre.
+struct Roller {
+  std::string name;
+  Vector3 p_OR = Vector3::Zero();  // contact point relative to the calculus centre O [m]
+  Vector3 radial = Vector3::UnitZ();  // unit direction in which it pushes the moving element
+  bool has_axial = false;          // true: also carries load along `axial`, in both senses
+  Vector3 axial = Vector3::Zero();  // unit axle direction (when has_axial)
+  bool bilateral = false;          // false: cam follower, radial load >= 0 only
+  SourcePosition source;
+};
+
+// The drive (rack and pinion, ball screw, gearbox output) of an axis.
+struct Drive {
+  int count = 1;                   // parallel drives sharing the force equally (axis 1: two racks)
+  Vector3 p_OD = Vector3::Zero();  // a point of the drive's line of action relative to O [m]
+};
+
+struct Axis {
+  std::string name;
+  AxisKind kind = AxisKind::linear;
+  Vector3 direction = Vector3::UnitX();  // unit, world at the reference pose
+  Vector3 origin = Vector3::Zero();      // rotary: a point on the rotation axis [m]
+  double range_min = 0, range_max = 0;   // travel from the reference pose [m or rad]
+  double v_max = 0;                      // [m/s or rad/s]
+  double a_max = 0;                      // acceleration limit [m/s^2 or rad/s^2]
+  double d_max = 0;                      // deceleration limit (defaults to a_max) [m/s^2 or rad/s^2]
+  std::string centre_name;               // "O1", ...; the axis name when none is given
+  Vector3 centre_at = Vector3::Zero();   // calculus centre at the reference pose [m]
+  bool centre_moves = true;              // true: centre and rollers fixed to this axis' moving
+                                         // element; false: to the parent's (rail moving)
+  std::vector<Roller> rollers;
+  Drive drive;
+  RollerSystem guide;  // derived by finalize_model from `rollers`
+  SourcePosition source;
+
+  // index of the link the centre, the rollers and the drive are fixed to: this axis' moving
+  // element (its own index) or its parent (index - 1, -1 for the base)
+  int carrier_link(int self) const { return centre_moves ? self : self - 1; }
+};
+
+// A rigid body carried by one axis (and so by every axis inboard of it).
+struct Body {
+  std::string name;
+  std::string role;   // the paper's body: object, effector, orientation, vertical, carriage, beam; or ""
+  int axis = 0;       // index of the innermost axis that moves it
+  double mass = 0;    // [kg]
+  Vector3 com = Vector3::Zero();      // mass centre at the reference pose [m]
+  Matrix3 inertia = Matrix3::Zero();  // about the mass centre, world axes at the reference pose [kg*m^2]
+  std::optional<Shape> shape;         // when the inertia came from a shape (kept for reports)
+  bool payload = false;               // the manipulated object, switched on and off by later work
+  SourcePosition source;
+};
+
+// An external or process load acting on a body and moving with it.
+struct ExternalLoad {
+  int body = 0;
+  Vector3 point = Vector3::Zero();   // point of application at the reference pose [m]
+  Vector3 force = Vector3::Zero();   // world axes at the reference pose, turns with the body [N]
+  Vector3 moment = Vector3::Zero();  // [N*m]
+};
+
+// The paper's distances as the user gave them in the [scheme] form, section 3.3 ("all in mm",
+// here in m). The masses and the axis-4 data become bodies of the model.
+struct PaperScheme {
+  double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0, h = 0, i = 0, j = 0, k = 0, l = 0, r = 0, n = 0,
+         o = 0, p = 0, u = 0, v = 0, s = 0, w = 0;
+  double L1 = 0, L2 = 0, L3 = 0, B1 = 0, B2 = 0, B3 = 0;
+};
+
+struct Model {
+  std::string name;
+  std::string source_file;      // the file it was compiled from ("<fp4>" for the embedded one)
+  double gravity = 9.81;        // magnitude, along -Z [m/s^2]
+  double friction = 0;          // rolling friction coefficient of the guides [-]
+  std::vector<Axis> axes;       // chain order, base outwards
+  std::vector<Body> bodies;
+  std::vector<ExternalLoad> loads;
+  std::optional<PaperScheme> scheme;  // present when the file used the [scheme] form
+  std::vector<std::string> warnings;  // questionable but accepted input, with file positions
+
+  int n_axes() const { return static_cast<int>(axes.size()); }
+  Vector3 gravity_W() const { return {0, 0, -gravity}; }
+  // index of the axis with this name, or -1
+  int axis_index(const std::string& name) const;
+  int body_index(const std::string& name) const;
+};
+
+}  // namespace gantry

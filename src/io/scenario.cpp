@@ -1,0 +1,304 @@
+#include "gantry/io/scenario.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "gantry/model/finalize.hpp"
+#include "scenario_parts.hpp"
+
+namespace gantry {
+namespace io {
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+namespace {
+
+// a length over this in a scenario is almost certainly a unit slip
+constexpr double kAbsurdLength = 1000;   // m
+constexpr double kAbsurdMass = 1e6;      // kg
+
+void check_positive(TableReader& t, const std::string& key, double v, const std::string& unit_example) {
+  if (!(v > 0)) t.fail(key, fmt::format("must be > 0, expected a positive value like \"{}\"", unit_example));
+}
+
+void check_lever(TableReader& t, const std::string& key, const Vector3& p, Model& model) {
+  if (p.norm() > kAbsurdLength)
+    t.warn(key, fmt::format("{:.4g} m from the reference is absurd for a gantry; check the unit", p.norm()), model.warnings);
+}
+
+void read_roller(TableReader& t, Roller& r) {
+  r.name = t.string("name");
+  r.p_OR = t.vector_quantity("at", dim::length);
+  r.radial = t.direction("radial");
+  if (auto ax = t.optional_direction("axial")) {
+    r.has_axial = true;
+    r.axial = *ax;
+  }
+  r.bilateral = t.optional_bool("bilateral").value_or(false);
+  r.source = t.position();
+  t.finish();
+}
+
+void read_axis(TableReader& t, Axis& axis, Model& model) {
+  read_axis_motion(t, axis);
+  axis.centre_name = t.optional_string("centre").value_or(axis.name);
+  axis.centre_at = t.optional_vector_quantity("centre_at", dim::length)
+                       .value_or(axis.kind == AxisKind::rotary ? axis.origin : Vector3::Zero());
+  check_lever(t, "centre_at", axis.centre_at, model);
+  axis.centre_moves = t.optional_bool("centre_moves").value_or(true);
+  if (const toml::array* rollers = t.optional_array("roller")) {
+    std::set<std::string> names;
+    for (size_t i = 0; i < rollers->size(); ++i) {
+      const toml::table* rt = rollers->get(i)->as_table();
+      if (!rt) t.fail_at(*rollers->get(i), "roller", "expected [[axis.roller]] tables");
+      TableReader rr(*rt, t.file(), fmt::format("axis {} roller {}", quoted(axis.name), i + 1));
+      Roller r;
+      read_roller(rr, r);
+      if (!names.insert(r.name).second) rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", quoted(r.name)));
+      for (const Roller& other : axis.rollers)
+        if ((other.p_OR - r.p_OR).norm() < 1e-9 && (other.radial - r.radial).norm() < 1e-9)
+          rr.fail("at", fmt::format("roller {} has the point and direction of {}, expected distinct rollers", quoted(r.name), quoted(other.name)));
+      axis.rollers.push_back(r);
+    }
+    if (axis.rollers.size() > kMaxRollersPerAxis)
+      t.fail("roller", fmt::format("{} rollers, expected at most {}", axis.rollers.size(), kMaxRollersPerAxis));
+  }
+  read_drive(t, axis);
+}
+
+Matrix3 diagonal(const Vector3& d) { return d.asDiagonal(); }
+
+void read_body(TableReader& t, Body& body, Model& model) {
+  body.name = t.string("name");
+  body.role = t.optional_string("role").value_or("");
+  static const std::set<std::string> roles = {"", "object", "effector", "orientation", "flange", "vertical", "carriage", "beam"};
+  if (!roles.count(body.role))
+    t.fail("role", fmt::format("unknown role {}, expected object, effector, orientation, flange, vertical, carriage or beam", quoted(body.role)));
+  const std::string axis_name = t.string("axis");
+  body.axis = model.axis_index(axis_name);
+  if (body.axis < 0) t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", quoted(axis_name)));
+  std::optional<double> mass = t.optional_quantity("mass", dim::mass);
+  body.com = t.vector_quantity("com", dim::length);
+  check_lever(t, "com", body.com, model);
+  const std::optional<Vector3> inertia = t.optional_vector_quantity("inertia", dim::inertia);
+  const toml::table* shape_table = t.optional_table("shape");
+  if (inertia && shape_table) t.fail("shape", "both 'inertia' and 'shape' given, expected one of them");
+  if (shape_table) {
+    auto [shape, shape_mass] = read_shape(t, "shape", *shape_table);
+    if (!mass && !shape_mass) t.fail("mass", "missing, expected a mass (or a shape with a density)");
+    if (mass && shape_mass && std::abs(*shape_mass - *mass) > 0.01 * *mass)
+      t.warn("shape", fmt::format("the shape weighs {:.4g} kg but mass is {:.4g} kg; using the stated mass", *shape_mass, *mass), model.warnings);
+    body.mass = mass.value_or(shape_mass.value_or(0));
+    body.shape = shape;
+    body.inertia = diagonal(principal_inertia(shape, body.mass));
+  } else {
+    if (!mass) t.fail("mass", "missing, expected a mass, like \"80 kg\"");
+    body.mass = *mass;
+    if (inertia) {
+      if ((inertia->array() < 0).any()) t.fail("inertia", "negative moment of inertia, expected values >= 0");
+      body.inertia = diagonal(*inertia);
+    }
+  }
+  check_positive(t, "mass", body.mass, "80 kg");
+  if (body.mass > kAbsurdMass) t.warn("mass", fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", body.mass), model.warnings);
+  body.payload = t.optional_bool("payload").value_or(false);
+  body.source = t.position();
+  t.finish();
+}
+
+void read_general_form(TableReader& root, Model& model) {
+  const toml::array* axes = root.optional_array("axis");
+  if (!axes || axes->empty()) root.fail("axis", "missing, expected at least one [[axis]] table");
+  if (axes->size() > 6) root.fail("axis", fmt::format("{} axes, expected 1 to 6", axes->size()));
+  for (size_t i = 0; i < axes->size(); ++i) {
+    const toml::table* at = axes->get(i)->as_table();
+    if (!at) root.fail_at(*axes->get(i), "axis", "expected [[axis]] tables");
+    TableReader t(*at, root.file(), fmt::format("axis {}", i + 1));
+    Axis axis;
+    read_axis(t, axis, model);
+    if (model.axis_index(axis.name) >= 0) t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", quoted(axis.name)));
+    t.finish();
+    model.axes.push_back(std::move(axis));
+  }
+  const toml::array* bodies = root.optional_array("body");
+  if (!bodies || bodies->empty()) root.fail("body", "missing, expected at least one [[body]] table");
+  for (size_t i = 0; i < bodies->size(); ++i) {
+    const toml::table* bt = bodies->get(i)->as_table();
+    if (!bt) root.fail_at(*bodies->get(i), "body", "expected [[body]] tables");
+    TableReader t(*bt, root.file(), fmt::format("body {}", i + 1));
+    Body body;
+    read_body(t, body, model);
+    if (model.body_index(body.name) >= 0) t.fail("name", fmt::format("body {} appears twice, expected unique body names", quoted(body.name)));
+    model.bodies.push_back(std::move(body));
+  }
+}
+
+}  // namespace
+
+void read_drive(TableReader& t, Axis& axis) {
+  if (const toml::table* drive = t.optional_table("drive")) {
+    TableReader d(*drive, t.file(), fmt::format("axis {} drive", quoted(axis.name)));
+    if (auto count = d.optional_integer("count")) {
+      if (*count < 1) d.fail("count", fmt::format("{} drives, expected at least 1", *count));
+      axis.drive.count = *count;
+    }
+    axis.drive.p_OD = d.optional_vector_quantity("at", dim::length).value_or(Vector3::Zero());
+    d.finish();
+  }
+}
+
+void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
+  axis.name = t.string("name");
+  if (axis.name.empty()) t.fail("name", "empty, expected an axis name like \"X\"");
+  axis.source = t.position();
+  const std::string kind = t.optional_string("kind").value_or("linear");
+  if (kind == "linear") axis.kind = AxisKind::linear;
+  else if (kind == "rotary") axis.kind = AxisKind::rotary;
+  else t.fail("kind", fmt::format("unknown kind {}, expected \"linear\" or \"rotary\"", quoted(kind)));
+  const bool rotary = axis.kind == AxisKind::rotary;
+  axis.direction = t.direction("direction");
+  if (origin_given_elsewhere) {
+    // the [scheme] form places the rotation axis itself
+  } else if (auto o = t.optional_vector_quantity("origin", dim::length)) {
+    if (!rotary) t.fail("origin", "a linear axis has no origin, expected it only on rotary axes");
+    axis.origin = *o;
+  } else if (rotary) {
+    t.fail("origin", "missing on a rotary axis, expected a point on its rotation axis, like [\"0 mm\", \"0 mm\", \"0 mm\"]");
+  }
+  const Dimension pos = rotary ? dim::angle : dim::length;
+  const Dimension vel = rotary ? dim::angular_velocity : dim::velocity;
+  const Dimension acc = rotary ? dim::angular_acceleration : dim::acceleration;
+  const auto range = t.optional_range("range", pos);
+  if (!range) t.fail("range", fmt::format("missing, expected [low, high], each {}", describe(pos)));
+  axis.range_min = range->first;
+  axis.range_max = range->second;
+  axis.v_max = t.quantity("v_max", vel);
+  check_positive(t, "v_max", axis.v_max, rotary ? "360 deg/s" : "120 m/min");
+  const auto t_acc = t.optional_quantity("t_acc", dim::time);
+  const auto a_max = t.optional_quantity("a_max", acc);
+  if (t_acc && a_max) t.fail("a_max", "both 't_acc' and 'a_max' given, expected exactly one of them");
+  if (!t_acc && !a_max) t.fail("t_acc", fmt::format("missing, expected 't_acc' (a time) or 'a_max' ({})", describe(acc)));
+  if (t_acc) {
+    check_positive(t, "t_acc", *t_acc, "0.5 s");
+    axis.a_max = axis.v_max / *t_acc;  // paper 3.3: a = v_max / t_acc (trapezoidal profile)
+  } else {
+    check_positive(t, "a_max", *a_max, rotary ? "20 rad/s^2" : "4 m/s^2");
+    axis.a_max = *a_max;
+  }
+  axis.d_max = t.optional_quantity("d_max", acc).value_or(axis.a_max);
+  check_positive(t, "d_max", axis.d_max, rotary ? "20 rad/s^2" : "4 m/s^2");
+}
+
+void read_external_loads(TableReader& root, Model& model) {
+  const toml::array* forces = root.optional_array("force");
+  if (!forces) return;
+  for (size_t i = 0; i < forces->size(); ++i) {
+    const toml::table* ft = forces->get(i)->as_table();
+    if (!ft) root.fail_at(*forces->get(i), "force", "expected [[force]] tables");
+    TableReader t(*ft, root.file(), fmt::format("force {}", i + 1));
+    ExternalLoad ext;
+    const std::string body = t.string("body");
+    ext.body = model.body_index(body);
+    if (ext.body < 0) t.fail("body", fmt::format("no body named {}, expected one of the bodies", quoted(body)));
+    ext.point = t.optional_vector_quantity("at", dim::length).value_or(model.bodies[ext.body].com);
+    ext.force = t.optional_vector_quantity("force", dim::force).value_or(Vector3::Zero());
+    ext.moment = t.optional_vector_quantity("moment", dim::moment).value_or(Vector3::Zero());
+    t.finish();
+    model.loads.push_back(ext);
+  }
+}
+
+std::pair<Shape, std::optional<double>> read_shape(TableReader& owner, const std::string& key, const toml::table& table) {
+  if (table.size() != 1)
+    owner.fail(key, "expected one shape: solid_cylinder, ring, disc, box or point, like { solid_cylinder = { ... } }");
+  const auto first = table.begin();
+  const std::string kind(first->first.str());
+  const toml::node& v = first->second;
+  const toml::table* params = v.as_table();
+  if (!params) owner.fail_at(v, key, "expected a table of the shape's dimensions");
+  TableReader t(*params, owner.file(), fmt::format("{} {} {}", owner.where(), key, kind));
+  Shape s;
+  auto positive = [&](const std::string& name) {
+    const double x = t.quantity(name, dim::length);
+    check_positive(t, name, x, "100 mm");
+    return x;
+  };
+  if (kind == "solid_cylinder") {
+    s.kind = Shape::Kind::solid_cylinder, s.radius = positive("radius"), s.length = positive("length");
+  } else if (kind == "disc") {
+    s.kind = Shape::Kind::disc, s.radius = positive("radius"), s.length = positive("thickness");
+  } else if (kind == "ring") {
+    s.kind = Shape::Kind::ring, s.radius = positive("outer_radius"), s.length = positive("length");
+    s.inner_radius = t.quantity_or("inner_radius", dim::length, 0);
+    if (s.inner_radius < 0 || s.inner_radius > s.radius)
+      t.fail("inner_radius", "expected 0 <= inner_radius <= outer_radius");
+  } else if (kind == "box") {
+    s.kind = Shape::Kind::box;
+    s.size = t.vector_quantity("size", dim::length);
+    if ((s.size.array() <= 0).any()) t.fail("size", "expected three edges > 0");
+  } else if (kind == "point") {
+    s.kind = Shape::Kind::point;
+  } else {
+    owner.fail_at(v, key, fmt::format("unknown shape '{}', expected solid_cylinder, ring, disc, box or point", kind));
+  }
+  std::optional<double> mass;
+  if (auto rho = t.optional_quantity("density", dim::density)) {
+    check_positive(t, "density", *rho, "7850 kg/m^3");
+    if (s.kind == Shape::Kind::point) t.fail("density", "a point has no volume, expected a mass on the body");
+    mass = *rho * volume(s);
+  }
+  t.finish();
+  return {s, mass};
+}
+
+}  // namespace io
+
+Model compile_scenario(std::string_view text, const std::string& file) {
+  toml::table root_table;
+  try {
+    root_table = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(io::position_of(file, e.source()), fmt::format("TOML syntax: {}, expected valid TOML", e.description()));
+  }
+  io::TableReader root(root_table, file, "scenario");
+  Model model;
+  model.source_file = file;
+  model.name = root.optional_string("name").value_or(file);
+  model.gravity = root.quantity_or("gravity", dim::acceleration, 9.81);
+  if (model.gravity < 0) root.fail("gravity", "negative, expected its magnitude (it acts along -Z)");
+  model.friction = root.optional_number("friction").value_or(0.0);
+  if (model.friction < 0 || model.friction > 1) root.fail("friction", "expected a coefficient between 0 and 1");
+  if (const toml::table* scheme = root.optional_table("scheme")) {
+    if (root.has("body")) root.fail("body", "the [scheme] form takes its bodies from [scheme.masses], expected no [[body]]");
+    io::compile_scheme_form(root, *scheme, model);
+  } else {
+    io::read_general_form(root, model);
+  }
+  io::read_external_loads(root, model);
+  root.finish();
+  try {
+    finalize_model(model);
+  } catch (const PreconditionError& e) {
+    throw InputError(SourcePosition{file, 0, 0}, e.what());  // compile checks first: should not happen
+  }
+  return model;
+}
+
+Model load_scenario_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open the file, expected a readable scenario file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  if (text.size() > kMaxScenarioBytes)
+    throw InputError({path, 0, 0}, fmt::format("{} bytes, expected a scenario of at most {} bytes", text.size(), kMaxScenarioBytes));
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError({path, 1, 1}, "the file is empty, expected a scenario");
+  if (text.find('\0') != std::string::npos) throw InputError({path, 1, 1}, "binary data, expected a UTF-8 text file");
+  return compile_scenario(text, path);
+}
+
+}  // namespace gantry

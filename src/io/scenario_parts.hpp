@@ -1,0 +1,26 @@
+// Pieces of the scenario compiler shared by the general form and the [scheme] form (private).
+#pragma once
+
+#include "gantry/model/model.hpp"
+#include "toml_reader.hpp"
+
+namespace gantry::io {
+
+// name, kind, direction, origin (rotary), range, v_max, t_acc | a_max, d_max: the motion of an axis
+void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere = false);
+
+// [axis.drive]: count, at
+void read_drive(TableReader& t, Axis& axis);
+
+// the [scheme] form: letters, masses, axis-4 data, with [[axis]] X, Y, Z, C for the motion
+void compile_scheme_form(TableReader& root, const toml::table& scheme, Model& model);
+
+// [[force]] entries, needing the bodies already in the model
+void read_external_loads(TableReader& root, Model& model);
+
+std::string quoted(const std::string& s);
+
+// a shape table { solid_cylinder = {...} } etc.; returns the shape and, if it has a density, its mass
+std::pair<Shape, std::optional<double>> read_shape(TableReader& owner, const std::string& key, const toml::table& t);
+
+}  // namespace gantry::io

@@ -1,0 +1,217 @@
+#include "toml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace gantry::io {
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string type_name(const toml::node& n) {
+  if (n.is_string()) return "a string";
+  if (n.is_integer() || n.is_floating_point()) return "a bare number";
+  if (n.is_boolean()) return "a boolean";
+  if (n.is_array()) return "an array";
+  if (n.is_table()) return "a table";
+  return "a date or time";
+}
+
+}  // namespace
+
+SourcePosition position_of(const std::string& file, const toml::source_region& region) {
+  return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+}
+
+std::string closest_key(const std::string& key, const std::set<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(3, key.size() / 2) + 1;
+  for (const std::string& c : candidates) {
+    const size_t d = edit_distance(key, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+TableReader::TableReader(const toml::table& table, std::string file, std::string where)
+    : table_(table), file_(std::move(file)), where_(std::move(where)) {}
+
+void TableReader::fail(const std::string& key, const std::string& what) const {
+  const toml::node* n = table_.get(key);
+  const SourcePosition pos = n ? position(*n) : position();
+  throw InputError(pos, fmt::format("{}: '{}': {}", where_, key, what));
+}
+
+void TableReader::fail_at(const toml::node& node_, const std::string& key, const std::string& what) const {
+  throw InputError(position(node_), fmt::format("{}: '{}': {}", where_, key, what));
+}
+
+void TableReader::warn(const std::string& key, const std::string& what, std::vector<std::string>& warnings) const {
+  const toml::node* n = table_.get(key);
+  warnings.push_back(fmt::format("{}: warning: {}: '{}': {}", to_string(n ? position(*n) : position()), where_, key, what));
+}
+
+bool TableReader::has(const std::string& key) {
+  known_.insert(key);
+  return table_.contains(key);
+}
+
+const toml::node* TableReader::node(const std::string& key) {
+  known_.insert(key);
+  return table_.get(key);
+}
+
+double TableReader::quantity_of(const toml::node& n, const std::string& key, const Dimension& d) {
+  if (n.is_integer() || n.is_floating_point())
+    fail_at(n, key, fmt::format("a bare number has no unit, expected {}", describe(d)));
+  if (!n.is_string()) fail_at(n, key, fmt::format("got {}, expected {}", type_name(n), describe(d)));
+  try {
+    return parse_quantity_as(*n.value<std::string>(), d);
+  } catch (const std::invalid_argument& e) {
+    std::string msg = e.what();
+    if (msg.find("expected") == std::string::npos) msg += fmt::format(", expected {}", describe(d));
+    fail_at(n, key, msg);
+  }
+}
+
+std::optional<double> TableReader::optional_quantity(const std::string& key, const Dimension& d) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  return quantity_of(*n, key, d);
+}
+
+double TableReader::quantity(const std::string& key, const Dimension& d) {
+  if (auto v = optional_quantity(key, d)) return *v;
+  fail(key, fmt::format("missing, expected {}", describe(d)));
+}
+
+double TableReader::quantity_or(const std::string& key, const Dimension& d, double fallback) {
+  return optional_quantity(key, d).value_or(fallback);
+}
+
+std::optional<Vector3> TableReader::optional_vector_quantity(const std::string& key, const Dimension& d) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const toml::array* arr = n->as_array();
+  if (!arr || arr->size() != 3)
+    fail_at(*n, key, fmt::format("got {}, expected an array of three quantities, each {}", arr ? "an array of another size" : type_name(*n), describe(d)));
+  Vector3 v;
+  for (size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = quantity_of(*arr->get(i), key, d);
+  return v;
+}
+
+Vector3 TableReader::vector_quantity(const std::string& key, const Dimension& d) {
+  if (auto v = optional_vector_quantity(key, d)) return *v;
+  fail(key, fmt::format("missing, expected an array of three quantities, each {}", describe(d)));
+}
+
+std::optional<Vector3> TableReader::optional_direction(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const toml::array* arr = n->as_array();
+  if (!arr || arr->size() != 3) fail_at(*n, key, "expected a direction, an array of three plain numbers like [0, 0, 1]");
+  Vector3 v;
+  for (size_t i = 0; i < 3; ++i) {
+    const toml::node& c = *arr->get(i);
+    if (!c.is_integer() && !c.is_floating_point())
+      fail_at(c, key, fmt::format("got {}, expected a plain number (a direction has no unit)", type_name(c)));
+    v[static_cast<Eigen::Index>(i)] = c.value<double>().value();
+  }
+  if (!v.allFinite()) fail_at(*n, key, "expected finite components");
+  if (v.norm() == 0) fail_at(*n, key, "a zero vector has no direction, expected a nonzero direction");
+  return v.normalized();
+}
+
+Vector3 TableReader::direction(const std::string& key) {
+  if (auto v = optional_direction(key)) return *v;
+  fail(key, "missing, expected a direction, an array of three plain numbers like [0, 0, 1]");
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_integer() && !n->is_floating_point()) fail_at(*n, key, fmt::format("got {}, expected a plain number", type_name(*n)));
+  const double v = n->value<double>().value();
+  if (!std::isfinite(v)) fail_at(*n, key, "expected a finite number");
+  return v;
+}
+
+std::optional<int> TableReader::optional_integer(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_integer()) fail_at(*n, key, fmt::format("got {}, expected a whole number", type_name(*n)));
+  const int64_t v = n->value<int64_t>().value();
+  if (v < -1000000 || v > 1000000) fail_at(*n, key, "expected a whole number of reasonable size");
+  return static_cast<int>(v);
+}
+
+std::optional<std::string> TableReader::optional_string(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_string()) fail_at(*n, key, fmt::format("got {}, expected a string", type_name(*n)));
+  return *n->value<std::string>();
+}
+
+std::string TableReader::string(const std::string& key) {
+  if (auto v = optional_string(key)) return *v;
+  fail(key, "missing, expected a string");
+}
+
+std::optional<bool> TableReader::optional_bool(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_boolean()) fail_at(*n, key, fmt::format("got {}, expected true or false", type_name(*n)));
+  return *n->value<bool>();
+}
+
+const toml::table* TableReader::optional_table(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) fail_at(*n, key, fmt::format("got {}, expected a table", type_name(*n)));
+  return n->as_table();
+}
+
+const toml::array* TableReader::optional_array(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return nullptr;
+  if (!n->is_array()) fail_at(*n, key, fmt::format("got {}, expected an array", type_name(*n)));
+  return n->as_array();
+}
+
+std::optional<std::pair<double, double>> TableReader::optional_range(const std::string& key, const Dimension& d) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  const toml::array* arr = n->as_array();
+  if (!arr || arr->size() != 2) fail_at(*n, key, fmt::format("expected [low, high], two quantities, each {}", describe(d)));
+  const double lo = quantity_of(*arr->get(0), key, d), hi = quantity_of(*arr->get(1), key, d);
+  if (lo > hi) fail_at(*n, key, "the ends are swapped, expected [low, high] with low <= high");
+  return std::pair{lo, hi};
+}
+
+void TableReader::finish() const {
+  for (const auto& [k, v] : table_) {
+    const std::string key(k.str());
+    if (known_.count(key)) continue;
+    const std::string near = closest_key(key, known_);
+    const SourcePosition pos = position_of(file_, k.source());
+    throw InputError(pos, fmt::format("{}: unknown key '{}'{}", where_, key,
+                                      near.empty() ? "" : fmt::format(", did you mean '{}'?", near)));
+  }
+}
+
+}  // namespace gantry::io

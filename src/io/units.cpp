@@ -1,0 +1,165 @@
+#include "gantry/io/units.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+#include <stdexcept>
+
+namespace gantry {
+namespace {
+
+struct UnitSymbol {
+  std::string_view symbol;
+  double factor;  // to SI
+  Dimension dimension;
+};
+
+constexpr double pi = std::numbers::pi;
+
+// the symbols a gantry designer writes; prefixed forms are listed, not derived, to keep
+// "mm" and "Mm" from surprising anyone
+constexpr UnitSymbol kUnits[] = {
+    {"m", 1, dim::length},         {"mm", 1e-3, dim::length},   {"cm", 1e-2, dim::length},
+    {"dm", 1e-1, dim::length},     {"km", 1e3, dim::length},    {"um", 1e-6, dim::length},
+    {"µm", 1e-6, dim::length},     {"in", 0.0254, dim::length}, {"ft", 0.3048, dim::length},
+    {"kg", 1, dim::mass},          {"g", 1e-3, dim::mass},      {"t", 1e3, dim::mass},
+    {"s", 1, dim::time},           {"ms", 1e-3, dim::time},     {"min", 60, dim::time},
+    {"h", 3600, dim::time},        {"rad", 1, dim::angle},      {"mrad", 1e-3, dim::angle},
+    {"deg", pi / 180, dim::angle}, {"°", pi / 180, dim::angle}, {"rev", 2 * pi, dim::angle},
+    {"rpm", 2 * pi / 60, dim::angular_velocity},
+    {"N", 1, dim::force},          {"kN", 1e3, dim::force},     {"mN", 1e-3, dim::force},
+    {"Hz", 1, dim::frequency},     {"kHz", 1e3, dim::frequency},
+    {"A", 1, Dimension{{0, 0, 0, 0, 1}}},
+    {"mA", 1e-3, Dimension{{0, 0, 0, 0, 1}}},
+    {"W", 1, Dimension{{2, 1, -3, 0, 0}}},
+    {"kW", 1e3, Dimension{{2, 1, -3, 0, 0}}},
+    {"V", 1, Dimension{{2, 1, -3, 0, -1}}},
+    {"J", 1, Dimension{{2, 1, -2, 0, 0}}},
+};
+
+Dimension times(Dimension a, const Dimension& b, int power) {
+  for (size_t i = 0; i < a.e.size(); ++i) a.e[i] += power * b.e[i];
+  return a;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// one factor: symbol [^ [-]int]
+void apply_factor(std::string_view factor, int sign, Quantity& q, std::string_view whole) {
+  factor = trim(factor);
+  int power = 1;
+  if (const auto caret = factor.find('^'); caret != std::string_view::npos) {
+    const std::string_view p = trim(factor.substr(caret + 1));
+    const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power);
+    if (ec != std::errc{} || ptr != p.data() + p.size() || p.empty())
+      throw std::invalid_argument(fmt::format("bad power '{}' in \"{}\"", p, whole));
+    factor = trim(factor.substr(0, caret));
+  } else if (factor.ends_with("²")) {
+    power = 2, factor.remove_suffix(std::string_view("²").size());
+  } else if (factor.ends_with("³")) {
+    power = 3, factor.remove_suffix(std::string_view("³").size());
+  }
+  if (factor.empty()) throw std::invalid_argument(fmt::format("missing unit symbol in \"{}\"", whole));
+  for (const UnitSymbol& u : kUnits)
+    if (u.symbol == factor) {
+      q.si *= std::pow(u.factor, sign * power);
+      q.dimension = times(q.dimension, u.dimension, sign * power);
+      return;
+    }
+  throw std::invalid_argument(fmt::format("unknown unit '{}' in \"{}\"", factor, whole));
+}
+
+const char* dimension_name(const Dimension& d, const char** example) {
+  struct Named {
+    Dimension d;
+    const char* name;
+    const char* example;
+  };
+  static const Named names[] = {
+      {dim::none, "a plain number", "0.5"},
+      {dim::length, "a length", "1200 mm"},
+      {dim::mass, "a mass", "80 kg"},
+      {dim::time, "a time", "0.3 s"},
+      {dim::angle, "an angle", "90 deg"},
+      {dim::velocity, "a speed", "150 m/min"},
+      {dim::acceleration, "an acceleration", "2.5 m/s^2"},
+      {dim::jerk, "a jerk", "50 m/s^3"},
+      {dim::angular_velocity, "an angular speed", "360 deg/s"},
+      {dim::angular_acceleration, "an angular acceleration", "20 rad/s^2"},
+      {dim::force, "a force", "500 N"},
+      {dim::moment, "a moment", "12 N*m"},
+      {dim::inertia, "a moment of inertia", "1.2 kg*m^2"},
+      {dim::density, "a density", "7850 kg/m^3"},
+      {dim::frequency, "a frequency", "1 kHz"},
+  };
+  for (const Named& n : names)
+    if (n.d == d) {
+      *example = n.example;
+      return n.name;
+    }
+  *example = nullptr;
+  return nullptr;
+}
+
+}  // namespace
+
+std::string describe(const Dimension& d) {
+  const char* example = nullptr;
+  if (const char* name = dimension_name(d, &example)) {
+    if (d == dim::none) return name;
+    return fmt::format("{}, like \"{}\"", name, example);
+  }
+  static const char* base[] = {"m", "kg", "s", "rad", "A"};
+  std::string s;
+  for (size_t i = 0; i < d.e.size(); ++i)
+    if (d.e[i] != 0) s += fmt::format("{}{}{}", s.empty() ? "" : "*", base[i], d.e[i] == 1 ? "" : fmt::format("^{}", d.e[i]));
+  return fmt::format("a quantity in {}", s);
+}
+
+Quantity parse_quantity(std::string_view text) {
+  const std::string_view s = trim(text);
+  double value = 0;
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (!s.empty() && s.front() == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc{} || ptr == begin) throw std::invalid_argument(fmt::format("\"{}\" does not start with a number", text));
+  if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("\"{}\" is not a finite number", text));
+  Quantity q{value, dim::none};
+  std::string_view rest = trim(std::string_view(ptr, static_cast<size_t>(end - ptr)));
+  if (rest.empty()) return q;
+  // split at '*', '/', and the middle dot, each operator applying to the next factor
+  int sign = 1;
+  size_t start = 0;
+  for (size_t i = 0; i <= rest.size(); ++i) {
+    const bool at_end = i == rest.size();
+    const bool dot = !at_end && rest.substr(i).starts_with("·");
+    if (at_end || rest[i] == '*' || rest[i] == '/' || dot) {
+      apply_factor(rest.substr(start, i - start), sign, q, text);
+      if (at_end) break;
+      sign = rest[i] == '/' ? -1 : 1;
+      start = i + (dot ? std::string_view("·").size() : 1);
+      if (dot) i = start - 1;
+    }
+  }
+  return q;
+}
+
+double parse_quantity_as(std::string_view text, const Dimension& expected) {
+  const Quantity q = parse_quantity(text);
+  if (!(q.dimension == expected)) {
+    std::string got = describe(q.dimension);
+    if (const auto comma = got.find(','); comma != std::string::npos) got.resize(comma);
+    throw std::invalid_argument(fmt::format("\"{}\" is {}, expected {}", text, got, describe(expected)));
+  }
+  return q.si;
+}
+
+}  // namespace gantry

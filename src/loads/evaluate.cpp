@@ -1,0 +1,36 @@
+#include "gantry/loads/evaluate.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace gantry {
+
+Data::Data(const Model& model)
+    : link_pose_W(model.axes.size()),
+      omega_W(model.axes.size()),
+      alpha_W(model.axes.size()),
+      v0_W(model.axes.size()),
+      a0_W(model.axes.size()),
+      com_W(model.bodies.size()),
+      com_acc_W(model.bodies.size()),
+      body_load_W(model.bodies.size()),
+      axis(model.axes.size()) {
+  for (size_t k = 0; k < model.axes.size(); ++k) axis[k].rollers.resize(model.axes[k].rollers.size());
+}
+
+void evaluate_loads(const Model& model, const State& state, Data& data) {
+  const auto n = static_cast<size_t>(model.n_axes());
+  GANTRY_THROW_UNLESS(state.q.size() == n && state.v.size() == n && state.a.size() == n,
+                      fmt::format("the state must have {} positions, velocities and accelerations", n));
+  GANTRY_THROW_UNLESS(data.axis.size() == n && data.body_load_W.size() == model.bodies.size(),
+                      "data was made for another model");
+  for (size_t k = 0; k < n; ++k)
+    GANTRY_THROW_UNLESS(std::isfinite(state.q[k]) && std::isfinite(state.v[k]) && std::isfinite(state.a[k]),
+                        fmt::format("the state of axis '{}' is not finite", model.axes[k].name));
+  compute_kinematics(model, state, data);
+  compute_body_loads(model, state, data);
+  reduce_loads_to_centres(model, data);
+  distribute_loads(model, data);
+}
+
+}  // namespace gantry

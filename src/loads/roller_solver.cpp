@@ -1,0 +1,155 @@
+#include "gantry/loads/roller_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <cmath>
+
+namespace gantry {
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using SubMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRollerUnknowns>;
+
+// moments are divided by the layout's lever so that one tolerance serves all six rows
+Vector6 scaled(const Vector6& b, double length) {
+  Vector6 s = b;
+  s.tail<3>() /= length;
+  return s;
+}
+
+RollerVector project(const RollerSystem& s, const RollerVector& d) {
+  RollerVector x = d;
+  for (int i = 0; i < x.size(); ++i)
+    if (s.unilateral[i] && x[i] < 0) x[i] = 0;
+  return x;
+}
+
+// minimum-norm least squares on the columns flagged in `in`, zero elsewhere
+RollerVector subset_least_squares(const RollerMatrix& A, const std::vector<bool>& in, const Vector6& b) {
+  const int n = static_cast<int>(A.cols());
+  SubMatrix As(6, 0);
+  std::vector<int> cols;
+  for (int i = 0; i < n; ++i)
+    if (in[i]) cols.push_back(i);
+  As.resize(6, static_cast<Eigen::Index>(cols.size()));
+  for (size_t c = 0; c < cols.size(); ++c) As.col(static_cast<Eigen::Index>(c)) = A.col(cols[c]);
+  RollerVector x = RollerVector::Zero(n);
+  if (cols.empty()) return x;
+  const Eigen::CompleteOrthogonalDecomposition<SubMatrix> cod(As);
+  const RollerVector z = cod.solve(b);
+  for (size_t c = 0; c < cols.size(); ++c) x[cols[c]] = z[static_cast<Eigen::Index>(c)];
+  return x;
+}
+
+// Lawson-Hanson active set for min |A x - b| with x >= 0 on the unilateral unknowns, the others
+// free (Lawson & Hanson, Solving Least Squares Problems, 1974, ch. 23). Used to tell whether any
+// admissible reactions balance the load at all.
+RollerVector nonnegative_least_squares(const RollerSystem& s, const Vector6& b, double tol) {
+  const int n = static_cast<int>(s.A.cols());
+  std::vector<bool> passive(n);
+  for (int i = 0; i < n; ++i) passive[i] = !s.unilateral[i];
+  RollerVector x = subset_least_squares(s.A, passive, b);
+  for (int outer = 0; outer < 4 * n + 8; ++outer) {
+    const RollerVector w = s.A.transpose() * (b - s.A * x);
+    int j = -1;
+    double best = tol;
+    for (int i = 0; i < n; ++i)
+      if (!passive[i] && w[i] > best) best = w[i], j = i;
+    if (j < 0) break;
+    passive[j] = true;
+    for (int inner = 0; inner < 4 * n + 8; ++inner) {
+      const RollerVector z = subset_least_squares(s.A, passive, b);
+      double alpha = 1;
+      int blocking = -1;
+      for (int i = 0; i < n; ++i)
+        if (passive[i] && s.unilateral[i] && z[i] <= 0) {
+          const double a = x[i] / (x[i] - z[i]);
+          if (a < alpha) alpha = a, blocking = i;
+        }
+      if (blocking < 0) {
+        x = z;
+        break;
+      }
+      x += alpha * (z - x);
+      for (int i = 0; i < n; ++i)
+        if (passive[i] && s.unilateral[i] && x[i] <= tol * 1e-3) passive[i] = false, x[i] = 0;
+    }
+  }
+  return x;
+}
+
+double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) { return b.dot(u) - 0.5 * x.squaredNorm(); }
+
+}  // namespace
+
+RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw) {
+  const Vector6 b = scaled(b_raw, s.length_scale);
+  const double tol = 1e-12 * (b.norm() + 1e-300);
+  RollerSolution out;
+  const int n = static_cast<int>(s.A.cols());
+  if (n == 0) {
+    out.x.resize(0);
+    out.unbalanced = b.norm();
+    out.balanced = out.unbalanced <= 1e-9 * (b_raw.norm() + 1e-300);
+    return out;
+  }
+
+  // fast path: the bilateral minimum-norm reactions are admissible (no roller lifts off)
+  out.x = s.A_pinv * b;
+  bool admissible = true;
+  for (int i = 0; i < n && admissible; ++i)
+    if (s.unilateral[i] && out.x[i] < -tol) admissible = false;
+  if (admissible) {
+    out.x = project(s, out.x);
+    out.unbalanced = (s.A * out.x - b).norm();
+    out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;
+    return out;
+  }
+
+  // is any admissible x in equilibrium? (if not, the member tips: report the best it can do)
+  const RollerVector ls = nonnegative_least_squares(s, b, tol);
+  const double residual = (s.A * ls - b).norm();
+  if (residual > 1e-9 * b.norm() + 1e-12) {
+    out.x = ls;
+    out.balanced = false;
+    out.unbalanced = residual;
+    return out;
+  }
+
+  // semismooth Newton on the concave dual phi(u) = b.u - |x(u)|^2 / 2, x(u) = max(0, A^T u)
+  const Matrix6 G = s.A * s.A.transpose();
+  Vector6 u = G.completeOrthogonalDecomposition().solve(b);
+  RollerVector x = project(s, s.A.transpose() * u);
+  for (int it = 0; it < 200; ++it) {
+    const Vector6 r = b - s.A * x;
+    if (r.norm() <= tol) break;
+    Matrix6 H = Matrix6::Zero();
+    const RollerVector d = s.A.transpose() * u;
+    for (int i = 0; i < n; ++i)
+      if (!s.unilateral[i] || d[i] > 0) H += s.A.col(i) * s.A.col(i).transpose();
+    H.diagonal().array() += 1e-13 * (H.trace() + 1);
+    const Vector6 step = H.ldlt().solve(r);
+    const double phi0 = dual_value(b, u, x);
+    double t = 1;
+    for (int ls_it = 0; ls_it < 80; ++ls_it, t *= 0.5) {
+      const Vector6 ut = u + t * step;
+      const RollerVector xt = project(s, s.A.transpose() * ut);
+      if (dual_value(b, ut, xt) >= phi0 + 1e-4 * t * r.dot(step) || ls_it == 79) {
+        u = ut;
+        x = xt;
+        break;
+      }
+    }
+  }
+  out.x = x;
+  out.unbalanced = (s.A * x - b).norm();
+  out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;
+  if (!out.balanced) {  // not converged: the least-squares reactions are in equilibrium, use them
+    out.x = ls;
+    out.unbalanced = residual;
+    out.balanced = true;
+  }
+  return out;
+}
+
+}  // namespace gantry

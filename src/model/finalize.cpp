@@ -1,0 +1,125 @@
+#include "gantry/model/finalize.hpp"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace gantry {
+namespace {
+
+bool finite(const Vector3& v) { return v.allFinite(); }
+
+const char* component_name(int c) {
+  static const char* names[6] = {"force along X (F_x)",  "force along Y (F_y)",  "force along Z (F_z)",
+                                 "moment about X (M_x)", "moment about Y (M_y)", "moment about Z (M_z)"};
+  return names[c];
+}
+
+// the wrench components (unit vectors of the 6-space, moments scaled by 1/L) that no combination
+// of the rollers can produce, besides the one the drive takes
+std::string uncarried_components(const RollerSystem& s, const Vector6& drive_dir) {
+  // basis of the complement of the drive direction
+  Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Identity() - drive_dir * drive_dir.transpose();
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6>> qr(P);
+  const Eigen::Matrix<double, 6, 6> Q = qr.householderQ();
+  const Eigen::Matrix<double, 6, 5> S = Q.leftCols<5>();
+  const Eigen::MatrixXd AtS = s.A.transpose() * S;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(AtS, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double smax = sv.size() > 0 ? sv[0] : 0.0;
+  std::string out;
+  for (int j = 0; j < 5; ++j) {
+    const double sj = j < sv.size() ? sv[j] : 0.0;
+    if (sj > 1e-9 * std::max(smax, 1.0)) continue;
+    const Vector6 w = S * svd.matrixV().col(j);
+    Eigen::Index ci = 0;
+    w.cwiseAbs().maxCoeff(&ci);
+    const int c = static_cast<int>(ci);
+    if (out.find(component_name(c)) != std::string::npos) continue;
+    if (!out.empty()) out += ", ";
+    out += component_name(c);
+  }
+  return out;
+}
+
+void build_roller_system(Axis& axis) {
+  RollerSystem& s = axis.guide;
+  s = RollerSystem{};
+  double lever = 0;
+  for (const Roller& r : axis.rollers) lever = std::max(lever, r.p_OR.norm());
+  s.length_scale = lever > 0 ? lever : 1.0;
+  int n = 0;
+  for (const Roller& r : axis.rollers) n += r.has_axial ? 2 : 1;
+  s.A.resize(6, n);
+  int col = 0;
+  auto add = [&](int roller, const Vector3& p, const Vector3& dir, bool axial, bool unilateral) {
+    s.A.col(col).head<3>() = dir;
+    s.A.col(col).tail<3>() = p.cross(dir) / s.length_scale;
+    s.roller.push_back(roller);
+    s.is_axial.push_back(axial);
+    s.unilateral.push_back(unilateral);
+    s.any_unilateral = s.any_unilateral || unilateral;
+    ++col;
+  };
+  for (int i = 0; i < static_cast<int>(axis.rollers.size()); ++i) {
+    const Roller& r = axis.rollers[i];
+    add(i, r.p_OR, r.radial, false, !r.bilateral);
+    if (r.has_axial) add(i, r.p_OR, r.axial, true, false);
+  }
+  if (n > 0) {
+    const Eigen::CompleteOrthogonalDecomposition<RollerMatrix> cod(s.A);
+    s.A_pinv = cod.pseudoInverse();
+  } else {
+    s.A_pinv.resize(0, 6);
+  }
+}
+
+}  // namespace
+
+void finalize_model(Model& model) {
+  GANTRY_THROW_UNLESS(model.n_axes() >= 1 && model.n_axes() <= 6, "a model has 1 to 6 axes");
+  GANTRY_THROW_UNLESS(std::isfinite(model.gravity) && model.gravity >= 0, "gravity must be finite and >= 0");
+  GANTRY_THROW_UNLESS(std::isfinite(model.friction) && model.friction >= 0, "friction must be finite and >= 0");
+  for (Axis& axis : model.axes) {
+    const std::string where = fmt::format("axis '{}'", axis.name);
+    GANTRY_THROW_UNLESS(finite(axis.direction) && axis.direction.norm() > 0, where + ": direction must be nonzero");
+    axis.direction.normalize();
+    GANTRY_THROW_UNLESS(finite(axis.origin) && finite(axis.centre_at) && finite(axis.drive.p_OD),
+                        where + ": points must be finite");
+    GANTRY_THROW_UNLESS(axis.drive.count >= 1, where + ": drive count must be >= 1");
+    GANTRY_THROW_UNLESS(static_cast<int>(axis.rollers.size()) <= kMaxRollersPerAxis,
+                        fmt::format("{}: at most {} rollers", where, kMaxRollersPerAxis));
+    for (Roller& r : axis.rollers) {
+      GANTRY_THROW_UNLESS(finite(r.p_OR) && finite(r.radial) && r.radial.norm() > 0,
+                          fmt::format("{}: roller '{}' needs a finite point and a nonzero radial direction", where, r.name));
+      r.radial.normalize();
+      if (r.has_axial) {
+        GANTRY_THROW_UNLESS(finite(r.axial) && r.axial.norm() > 0,
+                            fmt::format("{}: roller '{}' needs a nonzero axial direction", where, r.name));
+        r.axial.normalize();
+      }
+    }
+    build_roller_system(axis);
+    if (!axis.rollers.empty()) {
+      Vector6 drive_dir = Vector6::Zero();
+      (axis.kind == AxisKind::linear ? drive_dir.head<3>() : drive_dir.tail<3>()) = axis.direction;
+      const std::string missing = uncarried_components(axis.guide, drive_dir);
+      if (!missing.empty())
+        throw InputError(axis.source, fmt::format("axis '{}': its rollers cannot carry the {} of the guide load, "
+                                                  "expected a layout that holds every component but the drive's",
+                                                  axis.name, missing));
+    }
+  }
+  for (const Body& body : model.bodies) {
+    GANTRY_THROW_UNLESS(body.axis >= 0 && body.axis < model.n_axes(), fmt::format("body '{}': no such axis", body.name));
+    GANTRY_THROW_UNLESS(std::isfinite(body.mass) && body.mass > 0, fmt::format("body '{}': mass must be > 0", body.name));
+    GANTRY_THROW_UNLESS(finite(body.com) && body.inertia.allFinite(), fmt::format("body '{}': must be finite", body.name));
+  }
+  for (const ExternalLoad& ext : model.loads)
+    GANTRY_THROW_UNLESS(ext.body >= 0 && ext.body < static_cast<int>(model.bodies.size()) && finite(ext.point) &&
+                            finite(ext.force) && finite(ext.moment),
+                        "external load: no such body or not finite");
+}
+
+}  // namespace gantry
