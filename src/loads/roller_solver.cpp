@@ -141,6 +141,14 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
       }
     }
   }
+  // polish: the exact minimum-norm reactions on the loaded set the iteration found
+  std::vector<bool> loaded(n);
+  for (int i = 0; i < n; ++i) loaded[i] = !s.unilateral[i] || x[i] > 0;
+  const RollerVector polished = subset_least_squares(s.A, loaded, b);
+  bool admissible_polish = (s.A * polished - b).norm() <= tol * 10;
+  for (int i = 0; i < n; ++i)
+    if (s.unilateral[i] && polished[i] < -tol) admissible_polish = false;
+  if (admissible_polish) x = project(s, polished);
   out.x = x;
   out.unbalanced = (s.A * x - b).norm();
   out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;

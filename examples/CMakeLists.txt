@@ -1,0 +1,1 @@
+# Each example runs under CTest and must keep producing the output it documents.
