@@ -1,1 +1,8 @@
-# Each example runs under CTest and must keep producing the output it documents.
+# Each example runs under CTest and must keep producing the numbers its comments state.
+add_test(NAME example_vertical_axis
+         COMMAND gantry loads ${CMAKE_CURRENT_SOURCE_DIR}/vertical_axis.toml --accel Z=0)
+set_tests_properties(example_vertical_axis PROPERTIES PASS_REGULAR_EXPRESSION "T2 +24\\.5.*T4 +24\\.5")
+add_test(NAME example_fp4_reference COMMAND gantry loads)
+set_tests_properties(example_fp4_reference PROPERTIES PASS_REGULAR_EXPRESSION "T12 +4668\\.4")
+add_test(NAME example_fp4_paper COMMAND gantry loads --method paper)
+set_tests_properties(example_fp4_paper PROPERTIES PASS_REGULAR_EXPRESSION "M_z4 \\(paper 3\\.2\\): 21\\.61 N\\*m")
