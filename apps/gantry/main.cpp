@@ -1,9 +1,10 @@
 // The gantry command: parse, compile, compute, present. Exit codes: 0 ok, 1 a component fails its
 // check, 2 bad input, 3 internal error.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-#include <fmt/format.h>
 #include <iostream>
 
 #include "gantry/gantry.hpp"
@@ -18,8 +19,10 @@ gantry::Model load(const std::string& file) {
 }
 
 void emit(const std::string& text, const std::string& output) {
-  if (output.empty()) std::fwrite(text.data(), 1, text.size(), stdout);
-  else gantry::write_file_atomically(output, text);
+  if (output.empty())
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  else
+    gantry::write_file_atomically(output, text);
 }
 
 struct LoadsOptions {
@@ -41,7 +44,8 @@ void collect_warnings(const gantry::Model& model, const gantry::Data& data, std:
       if (data.axis[k].rollers[i].lift_off)
         warnings.push_back(fmt::format("warning: roller {} of axis {} lifts off", axis.rollers[i].name, axis.name));
     if (!data.axis[k].balanced)
-      warnings.push_back(fmt::format("warning: the rollers of axis {} cannot hold the load: the moving element tips", axis.name));
+      warnings.push_back(
+          fmt::format("warning: the rollers of axis {} cannot hold the load: the moving element tips", axis.name));
   }
 }
 
@@ -73,8 +77,10 @@ int run_loads(const LoadsOptions& o) {
 }
 
 int run_example(bool general, const std::string& output) {
-  if (general) emit(gantry::general_form_toml(gantry::load_reference()), output);
-  else emit(std::string(gantry::embedded_fp4_toml()), output);
+  if (general)
+    emit(gantry::general_form_toml(gantry::load_reference()), output);
+  else
+    emit(std::string(gantry::embedded_fp4_toml()), output);
   return 0;
 }
 
@@ -87,13 +93,15 @@ int main(int argc, char** argv) {
   LoadsOptions lo;
   CLI::App* loads = app.add_subcommand("loads", "Loads at the calculus centres, on the drives and on the rollers");
   loads->add_option("file", lo.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
-  loads->add_option("--at", lo.state.at, "Positions from the reference pose, e.g. X=1200mm,Z=-500mm,C=90deg (others 0)");
+  loads->add_option("--at", lo.state.at,
+                    "Positions from the reference pose, e.g. X=1200mm,Z=-500mm,C=90deg (others 0)");
   loads->add_option("--accel", lo.state.accel,
                     "Accelerations: + or - (the axis' limit), 0, or a value, e.g. X=+,Y=-,Z=2m/s^2 (others +)");
   loads->add_option("--vel", lo.state.vel, "Velocities, e.g. C=2rad/s (others 0)");
   loads->add_option("--method", lo.method, "corrected (first principles, default) or paper (the printed formulas)")
       ->check(CLI::IsMember({"corrected", "paper"}));
-  loads->add_option("--format", lo.format, "table (default), json or csv")->check(CLI::IsMember({"table", "json", "csv"}));
+  loads->add_option("--format", lo.format, "table (default), json or csv")
+      ->check(CLI::IsMember({"table", "json", "csv"}));
   loads->add_option("--payload", lo.payload, "on (default) or off: the payload bodies present or absent")
       ->check(CLI::IsMember({"on", "off"}));
   loads->add_option("-o,--output", lo.output, "Write to this file instead of standard output");
@@ -101,7 +109,8 @@ int main(int argc, char** argv) {
   bool general = false;
   std::string example_output;
   CLI::App* example = app.add_subcommand("example", "Print the embedded GUDEL FP 4 reference scenario");
-  example->add_flag("--general", general, "In the general form ([[axis]], [[body]]) instead of the paper's [scheme] form");
+  example->add_flag("--general", general,
+                    "In the general form ([[axis]], [[body]]) instead of the paper's [scheme] form");
   example->add_option("-o,--output", example_output, "Write to this file instead of standard output");
 
   try {

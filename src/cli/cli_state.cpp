@@ -1,7 +1,8 @@
 #include "gantry/cli/cli_state.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <stdexcept>
 
 #include "gantry/io/units.hpp"
@@ -28,13 +29,16 @@ std::vector<Assignment> split(const Model& model, const std::string& option, con
     const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument(fmt::format("{} '{}': expected AXIS=VALUE entries separated by commas", option, item));
+      throw std::invalid_argument(
+          fmt::format("{} '{}': expected AXIS=VALUE entries separated by commas", option, item));
     const std::string name = item.substr(0, eq);
     const int k = model.axis_index(name);
     if (k < 0)
-      throw std::invalid_argument(fmt::format("{} '{}': no axis named '{}', expected one of {}", option, item, name, axis_names(model)));
+      throw std::invalid_argument(
+          fmt::format("{} '{}': no axis named '{}', expected one of {}", option, item, name, axis_names(model)));
     for (const Assignment& a : out)
-      if (a.axis == k) throw std::invalid_argument(fmt::format("{}: axis '{}' named twice, expected each axis once", option, name));
+      if (a.axis == k)
+        throw std::invalid_argument(fmt::format("{}: axis '{}' named twice, expected each axis once", option, name));
     out.push_back({k, item.substr(eq + 1)});
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -42,7 +46,8 @@ std::vector<Assignment> split(const Model& model, const std::string& option, con
   return out;
 }
 
-double value_of(const Axis& axis, const std::string& option, const std::string& text, const Dimension& linear, const Dimension& rotary) {
+double value_of(const Axis& axis, const std::string& option, const std::string& text, const Dimension& linear,
+                const Dimension& rotary) {
   const Dimension& d = axis.kind == AxisKind::linear ? linear : rotary;
   try {
     return parse_quantity_as(text, d);
@@ -75,9 +80,12 @@ State parse_state(const Model& model, const StateOptions& opt, std::vector<std::
     const std::string& v = accel[k];
     // '+' and '-' are the axis' limit; a sign against the velocity brakes, at d_max
     const auto limit = [&](double sign) { return sign * (s.v[k] * sign < 0 ? axis.d_max : axis.a_max); };
-    if (v == "+") s.a[k] = limit(+1);
-    else if (v == "-") s.a[k] = limit(-1);
-    else if (v == "0") s.a[k] = 0;
+    if (v == "+")
+      s.a[k] = limit(+1);
+    else if (v == "-")
+      s.a[k] = limit(-1);
+    else if (v == "0")
+      s.a[k] = 0;
     else {
       s.a[k] = value_of(axis, "--accel", v, dim::acceleration, dim::angular_acceleration);
       if (std::abs(s.a[k]) > std::max(axis.a_max, axis.d_max) * (1 + 1e-12))

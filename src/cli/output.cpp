@@ -1,9 +1,10 @@
 #include "gantry/cli/output.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -42,12 +43,13 @@ json loads_json(const Model& model, const State& state, const Data& data, const 
     const Matrix3 I = R * body.inertia * R.transpose();
     const Vector3 w = data.omega_W[k];
     const double m = present ? body.mass : 0.0;
-    bodies[body.name] = {{"axis", model.axes[k].name},
-                         {"mass_kg", m},
-                         {"com_m", arr(data.com_W[b])},
-                         {"gravity_N", arr(m * model.gravity_W())},
-                         {"inertia_N", arr(-m * data.com_acc_W[b])},
-                         {"inertia_torque_Nm", arr(present ? Vector3(-(I * data.alpha_W[k] + w.cross(I * w))) : Vector3::Zero())}};
+    bodies[body.name] = {
+        {"axis", model.axes[k].name},
+        {"mass_kg", m},
+        {"com_m", arr(data.com_W[b])},
+        {"gravity_N", arr(m * model.gravity_W())},
+        {"inertia_N", arr(-m * data.com_acc_W[b])},
+        {"inertia_torque_Nm", arr(present ? Vector3(-(I * data.alpha_W[k] + w.cross(I * w))) : Vector3::Zero())}};
   }
   j["bodies"] = bodies;
   json centres = json::object(), drives = json::object(), rollers = json::object(), guides = json::object();
@@ -59,17 +61,23 @@ json loads_json(const Model& model, const State& state, const Data& data, const 
                           {"force_N", arr(out.centre_load_W.force)},
                           {"moment_Nm", arr(out.centre_load_W.moment)}};
     if (axis.kind == AxisKind::linear)
-      drives[axis.name] = {{"force_N", out.drive}, {"per_drive_N", out.per_drive}, {"count", axis.drive.count}, {"friction_N", out.friction_N}};
+      drives[axis.name] = {{"force_N", out.drive},
+                           {"per_drive_N", out.per_drive},
+                           {"count", axis.drive.count},
+                           {"friction_N", out.friction_N}};
     else
       drives[axis.name] = {{"torque_Nm", out.drive}};
     json list = json::array();
     for (size_t i = 0; i < axis.rollers.size(); ++i) {
-      json r = {{"name", axis.rollers[i].name}, {"radial_N", out.rollers[i].radial_N}, {"axial_N", out.rollers[i].axial_N}};
+      json r = {
+          {"name", axis.rollers[i].name}, {"radial_N", out.rollers[i].radial_N}, {"axial_N", out.rollers[i].axial_N}};
       if (out.rollers[i].lift_off) r["lift_off"] = true;
       list.push_back(r);
     }
     rollers[axis.name] = list;
-    guides[axis.name] = {{"force_N", arr(out.guide_load_W.force)}, {"moment_Nm", arr(out.guide_load_W.moment)}, {"balanced", out.balanced}};
+    guides[axis.name] = {{"force_N", arr(out.guide_load_W.force)},
+                         {"moment_Nm", arr(out.guide_load_W.moment)},
+                         {"balanced", out.balanced}};
   }
   j["centres"] = centres;
   j["drives"] = drives;
@@ -101,7 +109,8 @@ json paper_json(const Model& model, const State& state, const PaperSetup& setup,
   centre(setup.axis_X, res.O3);
   auto drive = [&](int k, double force, double friction) {
     const int count = model.axes[k].drive.count;
-    drives[model.axes[k].name] = {{"force_N", force}, {"per_drive_N", force / count}, {"count", count}, {"friction_N", friction}};
+    drives[model.axes[k].name] = {
+        {"force_N", force}, {"per_drive_N", force / count}, {"count", count}, {"friction_N", friction}};
   };
   drive(setup.axis_Z, res.drive_Z, res.friction_Z);
   drive(setup.axis_Y, res.drive_Y, res.friction_Y);
@@ -131,7 +140,8 @@ json paper_json(const Model& model, const State& state, const PaperSetup& setup,
 void flatten(const json& j, const std::string& path, std::string& out) {
   static const char* xyz[3] = {"x", "y", "z"};
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) flatten(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(it.value(), path.empty() ? it.key() : path + "." + it.key(), out);
   } else if (j.is_array()) {
     const bool vector3 = j.size() == 3 && j[0].is_number();
     for (size_t i = 0; i < j.size(); ++i) {
@@ -168,15 +178,16 @@ std::string state_table(const Model& model, const State& state) {
 
 std::string centres_table(const Model& model, const std::vector<int>& axes, const std::vector<std::string>& names,
                           const std::vector<Vector3>& points, const std::vector<Wrench>& loads) {
-  std::string s = fmt::format("{:<6}{:<6}{:>10}{:>10}{:>10}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}\n", "axis", "centre",
-                              "x [mm]", "y [mm]", "z [mm]", "Fx [N]", "Fy [N]", "Fz [N]", "Mx [N*m]", "My [N*m]", "Mz [N*m]");
+  std::string s =
+      fmt::format("{:<6}{:<6}{:>10}{:>10}{:>10}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}\n", "axis", "centre", "x [mm]",
+                  "y [mm]", "z [mm]", "Fx [N]", "Fy [N]", "Fz [N]", "Mx [N*m]", "My [N*m]", "Mz [N*m]");
   for (size_t i = 0; i < axes.size(); ++i) {
     const Vector3& p = points[i];
     const Wrench& w = loads[i];
     s += fmt::format("{:<6}{:<6}{:>10.1f}{:>10.1f}{:>10.1f}{:>11.1f}{:>11.1f}{:>11.1f}{:>11.1f}{:>11.1f}{:>11.1f}\n",
                      model.axes[axes[i]].name, names[i], clean(p.x() * 1e3), clean(p.y() * 1e3), clean(p.z() * 1e3),
-                     clean(w.force.x()), clean(w.force.y()), clean(w.force.z()), clean(w.moment.x()), clean(w.moment.y()),
-                     clean(w.moment.z()));
+                     clean(w.force.x()), clean(w.force.y()), clean(w.force.z()), clean(w.moment.x()),
+                     clean(w.moment.y()), clean(w.moment.z()));
   }
   return s;
 }
@@ -186,8 +197,8 @@ std::string loads_table(const Model& model, const State& state, const Data& data
                               state.payload ? "" : ", payload off");
   s += "State (from the reference pose)\n" + state_table(model, state) + "\n";
   s += "Bodies: gravity and d'Alembert inertia at the mass centre\n";
-  s += fmt::format("{:<14}{:<6}{:>9}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}\n", "body", "axis", "m [kg]", "G [N]", "Fi_x [N]",
-                   "Fi_y [N]", "Fi_z [N]", "Mi_z [N*m]", "z [mm]");
+  s += fmt::format("{:<14}{:<6}{:>9}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}\n", "body", "axis", "m [kg]", "G [N]",
+                   "Fi_x [N]", "Fi_y [N]", "Fi_z [N]", "Mi_z [N*m]", "z [mm]");
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const Body& body = model.bodies[b];
     const bool present = !(body.payload && !state.payload);
@@ -199,8 +210,8 @@ std::string loads_table(const Model& model, const State& state, const Data& data
     const Vector3 fi = -m * data.com_acc_W[b];
     const Vector3 ti = present ? Vector3(-(I * data.alpha_W[k] + w.cross(I * w))) : Vector3::Zero();
     s += fmt::format("{:<14}{:<6}{:>9.2f}{:>11.1f}{:>11.1f}{:>11.1f}{:>11.1f}{:>11.2f}{:>11.1f}\n", body.name,
-                     model.axes[k].name, m, m * model.gravity, clean(fi.x()), clean(fi.y()), clean(fi.z()), clean(ti.z()),
-                     clean(data.com_W[b].z() * 1e3));
+                     model.axes[k].name, m, m * model.gravity, clean(fi.x()), clean(fi.y()), clean(fi.z()),
+                     clean(ti.z()), clean(data.com_W[b].z() * 1e3));
   }
   s += "\nReduced loads at the calculus centres (load of the outboard bodies on each axis' support, world axes)\n";
   std::vector<int> axes;
@@ -220,13 +231,14 @@ std::string loads_table(const Model& model, const State& state, const Data& data
     const Axis& axis = model.axes[k];
     const AxisLoads& out = data.axis[k];
     const char* unit = axis.kind == AxisKind::linear ? "N" : "N*m";
-    s += fmt::format("{:<6}{:>10.1f} {:<3}{:>8}{:>12.1f} {:<3}{:>15.1f}\n", axis.name, clean(out.drive), unit, axis.drive.count,
-                     clean(out.per_drive), unit, out.friction_N);
+    s += fmt::format("{:<6}{:>10.1f} {:<3}{:>8}{:>12.1f} {:<3}{:>15.1f}\n", axis.name, clean(out.drive), unit,
+                     axis.drive.count, clean(out.per_drive), unit, out.friction_N);
   }
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& axis = model.axes[k];
     if (axis.rollers.empty()) continue;
-    s += fmt::format("\nRollers of axis {} (radial: contact force along its push direction; axial: signed)\n", axis.name);
+    s += fmt::format("\nRollers of axis {} (radial: contact force along its push direction; axial: signed)\n",
+                     axis.name);
     s += fmt::format("{:<8}{:>14}{:>14}  {}\n", "roller", "radial [N]", "axial [N]", "");
     for (size_t i = 0; i < axis.rollers.size(); ++i) {
       const RollerLoad& r = data.axis[k].rollers[i];
@@ -240,7 +252,8 @@ std::string loads_table(const Model& model, const State& state, const Data& data
 }
 
 std::string paper_table(const Model& model, const State& state, const PaperSetup& setup, const PaperResult& res) {
-  std::string s = fmt::format("{}: loads by the paper's printed formulas (sections 3.2-3.4, single sense case)\n\n", model.name);
+  std::string s =
+      fmt::format("{}: loads by the paper's printed formulas (sections 3.2-3.4, single sense case)\n\n", model.name);
   s += "State (the paper uses the acceleration magnitudes)\n" + state_table(model, state) + "\n";
   s += "Reduced loads at the calculus centres (paper 3.3, printed signs)\n";
   Data data(model);
@@ -261,11 +274,13 @@ std::string paper_table(const Model& model, const State& state, const PaperSetup
   s += fmt::format("{:<6}{:>14.1f}{:>15.1f}\n", model.axes[setup.axis_X].name, res.drive_X, res.friction_X);
   auto rollers = [&](const char* title, const std::array<PaperRoller, 4>& rs) {
     s += fmt::format("\n{}\n{:<8}{:>14}{:>14}\n", title, "roller", "radial [N]", "axial [N]");
-    for (const PaperRoller& r : rs) s += fmt::format("{:<8}{:>14.1f}{:>14.1f}\n", r.name, clean(r.radial), clean(r.axial));
+    for (const PaperRoller& r : rs)
+      s += fmt::format("{:<8}{:>14.1f}{:>14.1f}\n", r.name, clean(r.radial), clean(r.axial));
   };
   rollers("Rollers of axis 3 (paper 3.4)", res.axis3);
   rollers("Rollers of axis 2 (paper 3.4)", res.axis2);
-  s += "\nThe paper gives no formulas for the axis-1 rollers T9..T12; its reduced loads leave out the axis-4 reaction (E9).\n";
+  s += "\nThe paper gives no formulas for the axis-1 rollers T9..T12; its reduced loads leave out the axis-4 reaction "
+       "(E9).\n";
   for (const std::string& n : setup.notes) s += "note: " + n + "\n";
   return s;
 }
@@ -275,9 +290,12 @@ std::string paper_table(const Model& model, const State& state, const PaperSetup
 std::string format_loads(const Model& model, const State& state, const Data& data, Format format,
                          const std::vector<std::string>& warnings) {
   switch (format) {
-    case Format::json: return loads_json(model, state, data, warnings).dump(2) + "\n";
-    case Format::csv: return csv(loads_json(model, state, data, warnings));
-    case Format::table: return loads_table(model, state, data);  // warnings go to stderr
+    case Format::json:
+      return loads_json(model, state, data, warnings).dump(2) + "\n";
+    case Format::csv:
+      return csv(loads_json(model, state, data, warnings));
+    case Format::table:
+      return loads_table(model, state, data);  // warnings go to stderr
   }
   return {};
 }
@@ -285,9 +303,12 @@ std::string format_loads(const Model& model, const State& state, const Data& dat
 std::string format_paper(const Model& model, const State& state, const PaperSetup& setup, const PaperResult& result,
                          Format format, const std::vector<std::string>& warnings) {
   switch (format) {
-    case Format::json: return paper_json(model, state, setup, result, warnings).dump(2) + "\n";
-    case Format::csv: return csv(paper_json(model, state, setup, result, warnings));
-    case Format::table: return paper_table(model, state, setup, result);
+    case Format::json:
+      return paper_json(model, state, setup, result, warnings).dump(2) + "\n";
+    case Format::csv:
+      return csv(paper_json(model, state, setup, result, warnings));
+    case Format::table:
+      return paper_table(model, state, setup, result);
   }
   return {};
 }

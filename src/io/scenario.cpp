@@ -1,7 +1,8 @@
 #include "gantry/io/scenario.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,8 +18,8 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 namespace {
 
 // a length over this in a scenario is almost certainly a unit slip
-constexpr double kAbsurdLength = 1000;   // m
-constexpr double kAbsurdMass = 1e6;      // kg
+constexpr double kAbsurdLength = 1000;  // m
+constexpr double kAbsurdMass = 1e6;     // kg
 
 void check_positive(TableReader& t, const std::string& key, double v, const std::string& unit_example) {
   if (!(v > 0)) t.fail(key, fmt::format("must be > 0, expected a positive value like \"{}\"", unit_example));
@@ -26,7 +27,8 @@ void check_positive(TableReader& t, const std::string& key, double v, const std:
 
 void check_lever(TableReader& t, const std::string& key, const Vector3& p, Model& model) {
   if (p.norm() > kAbsurdLength)
-    t.warn(key, fmt::format("{:.4g} m from the reference is absurd for a gantry; check the unit", p.norm()), model.warnings);
+    t.warn(key, fmt::format("{:.4g} m from the reference is absurd for a gantry; check the unit", p.norm()),
+           model.warnings);
 }
 
 void read_roller(TableReader& t, Roller& r) {
@@ -57,10 +59,12 @@ void read_axis(TableReader& t, Axis& axis, Model& model) {
       TableReader rr(*rt, t.file(), fmt::format("axis {} roller {}", quoted(axis.name), i + 1));
       Roller r;
       read_roller(rr, r);
-      if (!names.insert(r.name).second) rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", quoted(r.name)));
+      if (!names.insert(r.name).second)
+        rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", quoted(r.name)));
       for (const Roller& other : axis.rollers)
         if ((other.p_OR - r.p_OR).norm() < 1e-9 && (other.radial - r.radial).norm() < 1e-9)
-          rr.fail("at", fmt::format("roller {} has the point and direction of {}, expected distinct rollers", quoted(r.name), quoted(other.name)));
+          rr.fail("at", fmt::format("roller {} has the point and direction of {}, expected distinct rollers",
+                                    quoted(r.name), quoted(other.name)));
       axis.rollers.push_back(r);
     }
     if (axis.rollers.size() > kMaxRollersPerAxis)
@@ -74,12 +78,16 @@ Matrix3 diagonal(const Vector3& d) { return d.asDiagonal(); }
 void read_body(TableReader& t, Body& body, Model& model) {
   body.name = t.string("name");
   body.role = t.optional_string("role").value_or("");
-  static const std::set<std::string> roles = {"", "object", "effector", "orientation", "flange", "vertical", "carriage", "beam"};
+  static const std::set<std::string> roles = {"",       "object",   "effector", "orientation",
+                                              "flange", "vertical", "carriage", "beam"};
   if (!roles.count(body.role))
-    t.fail("role", fmt::format("unknown role {}, expected object, effector, orientation, flange, vertical, carriage or beam", quoted(body.role)));
+    t.fail("role",
+           fmt::format("unknown role {}, expected object, effector, orientation, flange, vertical, carriage or beam",
+                       quoted(body.role)));
   const std::string axis_name = t.string("axis");
   body.axis = model.axis_index(axis_name);
-  if (body.axis < 0) t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", quoted(axis_name)));
+  if (body.axis < 0)
+    t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", quoted(axis_name)));
   std::optional<double> mass = t.optional_quantity("mass", dim::mass);
   body.com = t.vector_quantity("com", dim::length);
   check_lever(t, "com", body.com, model);
@@ -90,7 +98,9 @@ void read_body(TableReader& t, Body& body, Model& model) {
     auto [shape, shape_mass] = read_shape(t, "shape", *shape_table);
     if (!mass && !shape_mass) t.fail("mass", "missing, expected a mass (or a shape with a density)");
     if (mass && shape_mass && std::abs(*shape_mass - *mass) > 0.01 * *mass)
-      t.warn("shape", fmt::format("the shape weighs {:.4g} kg but mass is {:.4g} kg; using the stated mass", *shape_mass, *mass), model.warnings);
+      t.warn("shape",
+             fmt::format("the shape weighs {:.4g} kg but mass is {:.4g} kg; using the stated mass", *shape_mass, *mass),
+             model.warnings);
     body.mass = mass.value_or(shape_mass.value_or(0));
     body.shape = shape;
     body.inertia = diagonal(principal_inertia(shape, body.mass));
@@ -103,7 +113,8 @@ void read_body(TableReader& t, Body& body, Model& model) {
     }
   }
   check_positive(t, "mass", body.mass, "80 kg");
-  if (body.mass > kAbsurdMass) t.warn("mass", fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", body.mass), model.warnings);
+  if (body.mass > kAbsurdMass)
+    t.warn("mass", fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", body.mass), model.warnings);
   body.payload = t.optional_bool("payload").value_or(false);
   body.source = t.position();
   t.finish();
@@ -119,7 +130,8 @@ void read_general_form(TableReader& root, Model& model) {
     TableReader t(*at, root.file(), fmt::format("axis {}", i + 1));
     Axis axis;
     read_axis(t, axis, model);
-    if (model.axis_index(axis.name) >= 0) t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", quoted(axis.name)));
+    if (model.axis_index(axis.name) >= 0)
+      t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", quoted(axis.name)));
     t.finish();
     model.axes.push_back(std::move(axis));
   }
@@ -131,7 +143,8 @@ void read_general_form(TableReader& root, Model& model) {
     TableReader t(*bt, root.file(), fmt::format("body {}", i + 1));
     Body body;
     read_body(t, body, model);
-    if (model.body_index(body.name) >= 0) t.fail("name", fmt::format("body {} appears twice, expected unique body names", quoted(body.name)));
+    if (model.body_index(body.name) >= 0)
+      t.fail("name", fmt::format("body {} appears twice, expected unique body names", quoted(body.name)));
     model.bodies.push_back(std::move(body));
   }
 }
@@ -155,9 +168,12 @@ void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
   if (axis.name.empty()) t.fail("name", "empty, expected an axis name like \"X\"");
   axis.source = t.position();
   const std::string kind = t.optional_string("kind").value_or("linear");
-  if (kind == "linear") axis.kind = AxisKind::linear;
-  else if (kind == "rotary") axis.kind = AxisKind::rotary;
-  else t.fail("kind", fmt::format("unknown kind {}, expected \"linear\" or \"rotary\"", quoted(kind)));
+  if (kind == "linear")
+    axis.kind = AxisKind::linear;
+  else if (kind == "rotary")
+    axis.kind = AxisKind::rotary;
+  else
+    t.fail("kind", fmt::format("unknown kind {}, expected \"linear\" or \"rotary\"", quoted(kind)));
   const bool rotary = axis.kind == AxisKind::rotary;
   axis.direction = t.direction("direction");
   if (origin_given_elsewhere) {
@@ -166,7 +182,8 @@ void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
     if (!rotary) t.fail("origin", "a linear axis has no origin, expected it only on rotary axes");
     axis.origin = *o;
   } else if (rotary) {
-    t.fail("origin", "missing on a rotary axis, expected a point on its rotation axis, like [\"0 mm\", \"0 mm\", \"0 mm\"]");
+    t.fail("origin",
+           "missing on a rotary axis, expected a point on its rotation axis, like [\"0 mm\", \"0 mm\", \"0 mm\"]");
   }
   const Dimension pos = rotary ? dim::angle : dim::length;
   const Dimension vel = rotary ? dim::angular_velocity : dim::velocity;
@@ -180,7 +197,8 @@ void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
   const auto t_acc = t.optional_quantity("t_acc", dim::time);
   const auto a_max = t.optional_quantity("a_max", acc);
   if (t_acc && a_max) t.fail("a_max", "both 't_acc' and 'a_max' given, expected exactly one of them");
-  if (!t_acc && !a_max) t.fail("t_acc", fmt::format("missing, expected 't_acc' (a time) or 'a_max' ({})", describe(acc)));
+  if (!t_acc && !a_max)
+    t.fail("t_acc", fmt::format("missing, expected 't_acc' (a time) or 'a_max' ({})", describe(acc)));
   if (t_acc) {
     check_positive(t, "t_acc", *t_acc, "0.5 s");
     axis.a_max = axis.v_max / *t_acc;  // paper 3.3: a = v_max / t_acc (trapezoidal profile)
@@ -211,7 +229,8 @@ void read_external_loads(TableReader& root, Model& model) {
   }
 }
 
-std::pair<Shape, std::optional<double>> read_shape(TableReader& owner, const std::string& key, const toml::table& table) {
+std::pair<Shape, std::optional<double>> read_shape(TableReader& owner, const std::string& key,
+                                                   const toml::table& table) {
   if (table.size() != 1)
     owner.fail(key, "expected one shape: solid_cylinder, ring, disc, box or point, like { solid_cylinder = { ... } }");
   const auto first = table.begin();
@@ -261,7 +280,8 @@ Model compile_scenario(std::string_view text, const std::string& file) {
   try {
     root_table = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
-    throw InputError(io::position_of(file, e.source()), fmt::format("TOML syntax: {}, expected valid TOML", e.description()));
+    throw InputError(io::position_of(file, e.source()),
+                     fmt::format("TOML syntax: {}, expected valid TOML", e.description()));
   }
   io::TableReader root(root_table, file, "scenario");
   Model model;
@@ -272,7 +292,8 @@ Model compile_scenario(std::string_view text, const std::string& file) {
   model.friction = root.optional_number("friction").value_or(0.0);
   if (model.friction < 0 || model.friction > 1) root.fail("friction", "expected a coefficient between 0 and 1");
   if (const toml::table* scheme = root.optional_table("scheme")) {
-    if (root.has("body")) root.fail("body", "the [scheme] form takes its bodies from [scheme.masses], expected no [[body]]");
+    if (root.has("body"))
+      root.fail("body", "the [scheme] form takes its bodies from [scheme.masses], expected no [[body]]");
     io::compile_scheme_form(root, *scheme, model);
   } else {
     io::read_general_form(root, model);
@@ -294,7 +315,8 @@ Model load_scenario_file(const std::string& path) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   if (text.size() > kMaxScenarioBytes)
-    throw InputError({path, 0, 0}, fmt::format("{} bytes, expected a scenario of at most {} bytes", text.size(), kMaxScenarioBytes));
+    throw InputError({path, 0, 0},
+                     fmt::format("{} bytes, expected a scenario of at most {} bytes", text.size(), kMaxScenarioBytes));
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError({path, 1, 1}, "the file is empty, expected a scenario");
   if (text.find('\0') != std::string::npos) throw InputError({path, 1, 1}, "binary data, expected a UTF-8 text file");

@@ -3,8 +3,9 @@
 //   O1 = (l, o, k), O2 = O1 - (i, w, j), C1..C4 = O1 + (e, y_k, -z_k) with z = a, b, c, d and
 //   y = n, n, p, 0, C5 = O2 + (u, -s, v), C6 = (l - r, 0, k - h);
 // and the roller layouts the distribution formulas of section 3.4 imply (docs/theory.md).
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "scenario_parts.hpp"
 
@@ -37,7 +38,8 @@ PaperScheme read_letters(TableReader& t) {
   // f = d(C5 O1) on X is redundant: f = i - u (erratum E21)
   s.f = s.i - s.u;
   if (auto f = t.optional_quantity("f", dim::length); f && std::abs(*f - s.f) > 1e-6)
-    t.fail("f", fmt::format("{:.6g} mm disagrees with i - u = {:.6g} mm, expected f = i - u or no f", *f * 1e3, s.f * 1e3));
+    t.fail("f",
+           fmt::format("{:.6g} mm disagrees with i - u = {:.6g} mm, expected f = i - u or no f", *f * 1e3, s.f * 1e3));
   return s;
 }
 
@@ -112,18 +114,21 @@ Axis4Data read_axis4(TableReader& t) {
   d.flange_outer = t.quantity_or("flange_outer_radius", dim::length, 0);
   d.flange_inner = t.quantity_or("flange_inner_radius", dim::length, 0);
   d.flange_thickness = t.quantity_or("flange_thickness", dim::length, d.flange_thickness);
-  if (d.flange_mass > 0 && !(d.flange_outer > 0)) t.fail("flange_outer_radius", "missing, expected the flange's outer radius");
-  if (d.flange_inner < 0 || d.flange_inner > d.flange_outer) t.fail("flange_inner_radius", "expected 0 <= inner <= outer radius");
+  if (d.flange_mass > 0 && !(d.flange_outer > 0))
+    t.fail("flange_outer_radius", "missing, expected the flange's outer radius");
+  if (d.flange_inner < 0 || d.flange_inner > d.flange_outer)
+    t.fail("flange_inner_radius", "expected 0 <= inner <= outer radius");
   t.finish();
   return d;
 }
 
 void check_direction(TableReader& t, const Axis& axis, const Vector3& expected, AxisKind kind) {
   if (axis.kind != kind)
-    t.fail("kind", fmt::format("axis '{}' of the [scheme] form must be {}", axis.name, kind == AxisKind::linear ? "linear" : "rotary"));
+    t.fail("kind", fmt::format("axis '{}' of the [scheme] form must be {}", axis.name,
+                               kind == AxisKind::linear ? "linear" : "rotary"));
   if ((axis.direction - expected).norm() > 1e-12)
-    t.fail("direction", fmt::format("the [scheme] form fixes axis '{}' along [{}, {}, {}], expected that direction", axis.name,
-                                    expected.x(), expected.y(), expected.z()));
+    t.fail("direction", fmt::format("the [scheme] form fixes axis '{}' along [{}, {}, {}], expected that direction",
+                                    axis.name, expected.x(), expected.y(), expected.z()));
 }
 
 }  // namespace
@@ -134,7 +139,8 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
 
   TableReader* masses_reader = nullptr;
   const toml::table* mt = t.optional_table("masses");
-  if (!mt) t.fail("masses", "missing, expected [scheme.masses] with object, effector, orientation, vertical, carriage, beam");
+  if (!mt)
+    t.fail("masses", "missing, expected [scheme.masses] with object, effector, orientation, vertical, carriage, beam");
   TableReader masses(*mt, root.file(), "scheme masses");
   masses_reader = &masses;
   static const char* names[6] = {"object", "effector", "orientation", "vertical", "carriage", "beam"};
@@ -164,7 +170,8 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
     Axis axis;
     read_axis_motion(at, axis, /*origin_given_elsewhere=*/i == 3);
     if (axis.name != axis_names[i])
-      at.fail("name", fmt::format("axis {} is '{}', expected '{}' (the [scheme] form has X, Y, Z, C in that order)", i + 1, axis.name, axis_names[i]));
+      at.fail("name", fmt::format("axis {} is '{}', expected '{}' (the [scheme] form has X, Y, Z, C in that order)",
+                                  i + 1, axis.name, axis_names[i]));
     read_drive(at, axis);
     const Vector3 dir[4] = {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ(), Vector3::UnitZ()};
     check_direction(at, axis, dir[i], i == 3 ? AxisKind::rotary : AxisKind::linear);
@@ -197,14 +204,21 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
   add_axis3_rollers(Z, s);
 
   // bodies 1..6 of the paper; the flange (axis 4's rotating adapter) is split off the orientation system
-  if (a4.flange_mass >= m[2]) masses.fail("orientation", "the flange of [scheme.axis4] weighs as much as the orientation system, expected the flange to be part of it");
+  if (a4.flange_mass >= m[2])
+    masses.fail(
+        "orientation",
+        "the flange of [scheme.axis4] weighs as much as the orientation system, expected the flange to be part of it");
   Body object = body("object", "object", 3, m[0], C1);
   object.payload = true;
   if (a4.object) {
     object.shape = a4.object;
     object.inertia = principal_inertia(*a4.object, m[0]).asDiagonal();
     if (a4.object_mass && std::abs(*a4.object_mass - m[0]) > 0.01 * m[0])
-      root.warn("scheme", fmt::format("the axis-4 object shape weighs {:.4g} kg but masses.object is {:.4g} kg; using the stated mass", *a4.object_mass, m[0]), model.warnings);
+      root.warn(
+          "scheme",
+          fmt::format("the axis-4 object shape weighs {:.4g} kg but masses.object is {:.4g} kg; using the stated mass",
+                      *a4.object_mass, m[0]),
+          model.warnings);
   }
   Body effector = body("effector", "effector", 3, m[1], C2);
   // the paper gives only J about the C axis; for a rotation about the vertical the others do not enter
@@ -212,7 +226,10 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
   if (a4.effector_body_mass) {
     const double total = *a4.effector_body_mass + a4.fingers * a4.finger_mass;
     if (std::abs(total - m[1]) > 0.01 * m[1])
-      root.warn("scheme", fmt::format("the effector body and fingers weigh {:.4g} kg but masses.effector is {:.4g} kg", total, m[1]), model.warnings);
+      root.warn(
+          "scheme",
+          fmt::format("the effector body and fingers weigh {:.4g} kg but masses.effector is {:.4g} kg", total, m[1]),
+          model.warnings);
   }
   model.bodies.push_back(object);
   model.bodies.push_back(effector);

@@ -1,8 +1,9 @@
 #include "toml_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <stdexcept>
 
 namespace gantry::io {
@@ -63,7 +64,8 @@ void TableReader::fail_at(const toml::node& node_, const std::string& key, const
 
 void TableReader::warn(const std::string& key, const std::string& what, std::vector<std::string>& warnings) const {
   const toml::node* n = table_.get(key);
-  warnings.push_back(fmt::format("{}: warning: {}: '{}': {}", to_string(n ? position(*n) : position()), where_, key, what));
+  warnings.push_back(
+      fmt::format("{}: warning: {}: '{}': {}", to_string(n ? position(*n) : position()), where_, key, what));
 }
 
 bool TableReader::has(const std::string& key) {
@@ -109,7 +111,9 @@ std::optional<Vector3> TableReader::optional_vector_quantity(const std::string& 
   if (!n) return std::nullopt;
   const toml::array* arr = n->as_array();
   if (!arr || arr->size() != 3)
-    fail_at(*n, key, fmt::format("got {}, expected an array of three quantities, each {}", arr ? "an array of another size" : type_name(*n), describe(d)));
+    fail_at(*n, key,
+            fmt::format("got {}, expected an array of three quantities, each {}",
+                        arr ? "an array of another size" : type_name(*n), describe(d)));
   Vector3 v;
   for (size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = quantity_of(*arr->get(i), key, d);
   return v;
@@ -124,7 +128,8 @@ std::optional<Vector3> TableReader::optional_direction(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   const toml::array* arr = n->as_array();
-  if (!arr || arr->size() != 3) fail_at(*n, key, "expected a direction, an array of three plain numbers like [0, 0, 1]");
+  if (!arr || arr->size() != 3)
+    fail_at(*n, key, "expected a direction, an array of three plain numbers like [0, 0, 1]");
   Vector3 v;
   for (size_t i = 0; i < 3; ++i) {
     const toml::node& c = *arr->get(i);
@@ -145,7 +150,8 @@ Vector3 TableReader::direction(const std::string& key) {
 std::optional<double> TableReader::optional_number(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
-  if (!n->is_integer() && !n->is_floating_point()) fail_at(*n, key, fmt::format("got {}, expected a plain number", type_name(*n)));
+  if (!n->is_integer() && !n->is_floating_point())
+    fail_at(*n, key, fmt::format("got {}, expected a plain number", type_name(*n)));
   const double v = n->value<double>().value();
   if (!std::isfinite(v)) fail_at(*n, key, "expected a finite number");
   return v;
@@ -197,7 +203,8 @@ std::optional<std::pair<double, double>> TableReader::optional_range(const std::
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   const toml::array* arr = n->as_array();
-  if (!arr || arr->size() != 2) fail_at(*n, key, fmt::format("expected [low, high], two quantities, each {}", describe(d)));
+  if (!arr || arr->size() != 2)
+    fail_at(*n, key, fmt::format("expected [low, high], two quantities, each {}", describe(d)));
   const double lo = quantity_of(*arr->get(0), key, d), hi = quantity_of(*arr->get(1), key, d);
   if (lo > hi) fail_at(*n, key, "the ends are swapped, expected [low, high] with low <= high");
   return std::pair{lo, hi};

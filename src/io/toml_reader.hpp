@@ -1,10 +1,11 @@
 // Reading toml++ tables into SI values with compiler-style errors (private to src/io).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <optional>
 #include <set>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "gantry/core/error.hpp"

@@ -1,8 +1,9 @@
 #include "gantry/io/units.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <numbers>
 #include <stdexcept>
 
@@ -20,16 +21,33 @@ constexpr double pi = std::numbers::pi;
 // the symbols a gantry designer writes; prefixed forms are listed, not derived, to keep
 // "mm" and "Mm" from surprising anyone
 constexpr UnitSymbol kUnits[] = {
-    {"m", 1, dim::length},         {"mm", 1e-3, dim::length},   {"cm", 1e-2, dim::length},
-    {"dm", 1e-1, dim::length},     {"km", 1e3, dim::length},    {"um", 1e-6, dim::length},
-    {"µm", 1e-6, dim::length},     {"in", 0.0254, dim::length}, {"ft", 0.3048, dim::length},
-    {"kg", 1, dim::mass},          {"g", 1e-3, dim::mass},      {"t", 1e3, dim::mass},
-    {"s", 1, dim::time},           {"ms", 1e-3, dim::time},     {"min", 60, dim::time},
-    {"h", 3600, dim::time},        {"rad", 1, dim::angle},      {"mrad", 1e-3, dim::angle},
-    {"deg", pi / 180, dim::angle}, {"°", pi / 180, dim::angle}, {"rev", 2 * pi, dim::angle},
+    {"m", 1, dim::length},
+    {"mm", 1e-3, dim::length},
+    {"cm", 1e-2, dim::length},
+    {"dm", 1e-1, dim::length},
+    {"km", 1e3, dim::length},
+    {"um", 1e-6, dim::length},
+    {"µm", 1e-6, dim::length},
+    {"in", 0.0254, dim::length},
+    {"ft", 0.3048, dim::length},
+    {"kg", 1, dim::mass},
+    {"g", 1e-3, dim::mass},
+    {"t", 1e3, dim::mass},
+    {"s", 1, dim::time},
+    {"ms", 1e-3, dim::time},
+    {"min", 60, dim::time},
+    {"h", 3600, dim::time},
+    {"rad", 1, dim::angle},
+    {"mrad", 1e-3, dim::angle},
+    {"deg", pi / 180, dim::angle},
+    {"°", pi / 180, dim::angle},
+    {"rev", 2 * pi, dim::angle},
     {"rpm", 2 * pi / 60, dim::angular_velocity},
-    {"N", 1, dim::force},          {"kN", 1e3, dim::force},     {"mN", 1e-3, dim::force},
-    {"Hz", 1, dim::frequency},     {"kHz", 1e3, dim::frequency},
+    {"N", 1, dim::force},
+    {"kN", 1e3, dim::force},
+    {"mN", 1e-3, dim::force},
+    {"Hz", 1, dim::frequency},
+    {"kHz", 1e3, dim::frequency},
     {"A", 1, Dimension{{0, 0, 0, 0, 1}}},
     {"mA", 1e-3, Dimension{{0, 0, 0, 0, 1}}},
     {"W", 1, Dimension{{2, 1, -3, 0, 0}}},
@@ -119,7 +137,8 @@ std::string describe(const Dimension& d) {
   static const char* base[] = {"m", "kg", "s", "rad", "A"};
   std::string s;
   for (size_t i = 0; i < d.e.size(); ++i)
-    if (d.e[i] != 0) s += fmt::format("{}{}{}", s.empty() ? "" : "*", base[i], d.e[i] == 1 ? "" : fmt::format("^{}", d.e[i]));
+    if (d.e[i] != 0)
+      s += fmt::format("{}{}{}", s.empty() ? "" : "*", base[i], d.e[i] == 1 ? "" : fmt::format("^{}", d.e[i]));
   return fmt::format("a quantity in {}", s);
 }
 
@@ -130,7 +149,8 @@ Quantity parse_quantity(std::string_view text) {
   const char* end = s.data() + s.size();
   if (!s.empty() && s.front() == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc{} || ptr == begin) throw std::invalid_argument(fmt::format("\"{}\" does not start with a number", text));
+  if (ec != std::errc{} || ptr == begin)
+    throw std::invalid_argument(fmt::format("\"{}\" does not start with a number", text));
   if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("\"{}\" is not a finite number", text));
   Quantity q{value, dim::none};
   std::string_view rest = trim(std::string_view(ptr, static_cast<size_t>(end - ptr)));

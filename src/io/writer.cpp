@@ -16,7 +16,8 @@ std::string dir(const Vector3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.
 
 std::string shape_toml(const Shape& s) {
   switch (s.kind) {
-    case Shape::Kind::point: return "{ point = {} }";
+    case Shape::Kind::point:
+      return "{ point = {} }";
     case Shape::Kind::solid_cylinder:
       return fmt::format("{{ solid_cylinder = {{ radius = {}, length = {} }} }}", q(s.radius, "m"), q(s.length, "m"));
     case Shape::Kind::disc:
@@ -24,7 +25,8 @@ std::string shape_toml(const Shape& s) {
     case Shape::Kind::ring:
       return fmt::format("{{ ring = {{ outer_radius = {}, inner_radius = {}, length = {} }} }}", q(s.radius, "m"),
                          q(s.inner_radius, "m"), q(s.length, "m"));
-    case Shape::Kind::box: return fmt::format("{{ box = {{ size = {} }} }}", vec(s.size, "m"));
+    case Shape::Kind::box:
+      return fmt::format("{{ box = {{ size = {} }} }}", vec(s.size, "m"));
   }
   return "{ point = {} }";
 }

@@ -1,7 +1,8 @@
 #include "gantry/loads/evaluate.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace gantry {
 

@@ -1,7 +1,8 @@
 #include "gantry/loads/paper_input.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "gantry/loads/evaluate.hpp"
 
@@ -36,7 +37,8 @@ const Roller* find_roller(const Axis& axis, const char* name) {
 double pitch(const Model& model, const Axis& axis, const char* a, const char* b, int along) {
   const Roller* ra = find_roller(axis, a);
   const Roller* rb = find_roller(axis, b);
-  if (!ra || !rb) fail(model, fmt::format("axis '{}' needs rollers named {} and {} for the paper's pitches", axis.name, a, b));
+  if (!ra || !rb)
+    fail(model, fmt::format("axis '{}' needs rollers named {} and {} for the paper's pitches", axis.name, a, b));
   return std::abs(ra->p_OR[along] - rb->p_OR[along]);
 }
 
@@ -99,7 +101,8 @@ PaperSetup paper_setup(const Model& model, const State& state) {
   for (const Vector3* c : {&C2, &C3, &C4})
     if (std::abs(c->x() - C1.x()) > 1e-6)
       out.notes.push_back("the column's mass centres have different X offsets; the paper's single e is the object's");
-  if (std::abs(C6.y() - O3.y()) > 1e-6) out.notes.push_back("the beam's mass centre is off O3 in Y, which the paper ignores (E22)");
+  if (std::abs(C6.y() - O3.y()) > 1e-6)
+    out.notes.push_back("the beam's mass centre is off O3 in Y, which the paper ignores (E22)");
   const Axis& X = model.axes[out.axis_X];
   const Axis& Y = model.axes[out.axis_Y];
   const Axis& Z = model.axes[out.axis_Z];

@@ -78,7 +78,9 @@ RollerVector nonnegative_least_squares(const RollerSystem& s, const Vector6& b, 
   return x;
 }
 
-double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) { return b.dot(u) - 0.5 * x.squaredNorm(); }
+double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
+  return b.dot(u) - 0.5 * x.squaredNorm();
+}
 
 }  // namespace
 

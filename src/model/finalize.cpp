@@ -1,9 +1,10 @@
 #include "gantry/model/finalize.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace gantry {
 namespace {
@@ -91,8 +92,9 @@ void finalize_model(Model& model) {
     GANTRY_THROW_UNLESS(static_cast<int>(axis.rollers.size()) <= kMaxRollersPerAxis,
                         fmt::format("{}: at most {} rollers", where, kMaxRollersPerAxis));
     for (Roller& r : axis.rollers) {
-      GANTRY_THROW_UNLESS(finite(r.p_OR) && finite(r.radial) && r.radial.norm() > 0,
-                          fmt::format("{}: roller '{}' needs a finite point and a nonzero radial direction", where, r.name));
+      GANTRY_THROW_UNLESS(
+          finite(r.p_OR) && finite(r.radial) && r.radial.norm() > 0,
+          fmt::format("{}: roller '{}' needs a finite point and a nonzero radial direction", where, r.name));
       r.radial.normalize();
       if (r.has_axial) {
         GANTRY_THROW_UNLESS(finite(r.axial) && r.axial.norm() > 0,
@@ -112,9 +114,12 @@ void finalize_model(Model& model) {
     }
   }
   for (const Body& body : model.bodies) {
-    GANTRY_THROW_UNLESS(body.axis >= 0 && body.axis < model.n_axes(), fmt::format("body '{}': no such axis", body.name));
-    GANTRY_THROW_UNLESS(std::isfinite(body.mass) && body.mass > 0, fmt::format("body '{}': mass must be > 0", body.name));
-    GANTRY_THROW_UNLESS(finite(body.com) && body.inertia.allFinite(), fmt::format("body '{}': must be finite", body.name));
+    GANTRY_THROW_UNLESS(body.axis >= 0 && body.axis < model.n_axes(),
+                        fmt::format("body '{}': no such axis", body.name));
+    GANTRY_THROW_UNLESS(std::isfinite(body.mass) && body.mass > 0,
+                        fmt::format("body '{}': mass must be > 0", body.name));
+    GANTRY_THROW_UNLESS(finite(body.com) && body.inertia.allFinite(),
+                        fmt::format("body '{}': must be finite", body.name));
   }
   for (const ExternalLoad& ext : model.loads)
     GANTRY_THROW_UNLESS(ext.body >= 0 && ext.body < static_cast<int>(model.bodies.size()) && finite(ext.point) &&

@@ -6,11 +6,16 @@ namespace gantry {
 
 const char* to_string(Shape::Kind kind) {
   switch (kind) {
-    case Shape::Kind::point: return "point";
-    case Shape::Kind::solid_cylinder: return "solid_cylinder";
-    case Shape::Kind::ring: return "ring";
-    case Shape::Kind::disc: return "disc";
-    case Shape::Kind::box: return "box";
+    case Shape::Kind::point:
+      return "point";
+    case Shape::Kind::solid_cylinder:
+      return "solid_cylinder";
+    case Shape::Kind::ring:
+      return "ring";
+    case Shape::Kind::disc:
+      return "disc";
+    case Shape::Kind::box:
+      return "box";
   }
   return "?";
 }
@@ -18,18 +23,23 @@ const char* to_string(Shape::Kind kind) {
 double volume(const Shape& s) {
   constexpr double pi = std::numbers::pi;
   switch (s.kind) {
-    case Shape::Kind::point: return 0;
+    case Shape::Kind::point:
+      return 0;
     case Shape::Kind::solid_cylinder:
-    case Shape::Kind::disc: return pi * s.radius * s.radius * s.length;
-    case Shape::Kind::ring: return pi * (s.radius * s.radius - s.inner_radius * s.inner_radius) * s.length;
-    case Shape::Kind::box: return s.size.x() * s.size.y() * s.size.z();
+    case Shape::Kind::disc:
+      return pi * s.radius * s.radius * s.length;
+    case Shape::Kind::ring:
+      return pi * (s.radius * s.radius - s.inner_radius * s.inner_radius) * s.length;
+    case Shape::Kind::box:
+      return s.size.x() * s.size.y() * s.size.z();
   }
   return 0;
 }
 
 Vector3 principal_inertia(const Shape& s, double m) {
   switch (s.kind) {
-    case Shape::Kind::point: return Vector3::Zero();
+    case Shape::Kind::point:
+      return Vector3::Zero();
     case Shape::Kind::solid_cylinder:
     case Shape::Kind::disc: {
       const double r2 = s.radius * s.radius;

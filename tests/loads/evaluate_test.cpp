@@ -179,7 +179,8 @@ TEST_F(ReferenceModel, ExternalLoadCountsInEveryCentreOutboard) {
   for (int k = 0; k < model.n_axes(); ++k) {
     EXPECT_NEAR(d1.axis[k].centre_load_W.force.z() - d0.axis[k].centre_load_W.force.z(), -500, 1e-9);
     const Vector3 r = press.point - d0.axis[k].p_WO;
-    EXPECT_NEAR((d1.axis[k].centre_load_W.moment - d0.axis[k].centre_load_W.moment - r.cross(press.force)).norm(), 0, 1e-9);
+    EXPECT_NEAR((d1.axis[k].centre_load_W.moment - d0.axis[k].centre_load_W.moment - r.cross(press.force)).norm(), 0,
+                1e-9);
   }
 }
 

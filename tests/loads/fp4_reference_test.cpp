@@ -12,8 +12,8 @@ namespace gantry {
 namespace {
 
 struct Letters {
-  double a = 1.95, b = 1.8, c = 1.6, d = 0.6, e = 0.12, i = 0.2, u = 0.1, f = 0.1, l = 0.4, r = 0.37, o = 1.6,
-         w = 0.06, s = 0.08, j = 0.1, v = 0.15, k = 0.3, h = 0.05;
+  double a = 1.95, b = 1.8, c = 1.6, d = 0.6, e = 0.12, i = 0.2, u = 0.1, f = 0.1, l = 0.4, r = 0.37, o = 1.6, w = 0.06,
+         s = 0.08, j = 0.1, v = 0.15, k = 0.3, h = 0.05;
   double L3 = 0.5, B3 = 0.16, L2 = 0.45, B2 = 0.25, L1 = 4.0, B1 = 1.0;
 };
 
@@ -34,7 +34,9 @@ class Fp4Reference : public ::testing::Test {
     Q4 = -J * eps4;
   }
   double sum(const double* v) const { return v[0] + v[1] + v[2] + v[3]; }
-  double sum_z(const double* v, double minus) const { return v[0] * (L.a - minus) + v[1] * (L.b - minus) + v[2] * (L.c - minus) + v[3] * (L.d - minus); }
+  double sum_z(const double* v, double minus) const {
+    return v[0] * (L.a - minus) + v[1] * (L.b - minus) + v[2] * (L.c - minus) + v[3] * (L.d - minus);
+  }
 
   Model model = load_reference();
   Data data{model};
@@ -68,9 +70,10 @@ TEST_F(Fp4Reference, O2MatchesClosedForm) {
 TEST_F(Fp4Reference, O3MatchesClosedForm) {
   const double kjv = L.k - L.j + L.v;
   const Vector3 F(-(sum(X) + X[4] + X[5]), -(sum(Y) + Y[4]), -(sum(W) + G5 + G6));
-  const Vector3 M(-L.o * sum(W) - (L.o - L.w - L.s) * G5 - sum_z(Y, L.k) + kjv * Y[4],
-                  (L.e + L.l) * sum(W) + sum_z(X, L.k) + (L.l - L.f) * G5 - kjv * X[4] + (L.l - L.r) * G6 - (L.k - L.h) * X[5],
-                  -(L.e + L.l) * sum(Y) - (L.l - L.f) * Y[4] + L.o * sum(X) + (L.o - L.w - L.s) * X[4] + Q4);
+  const Vector3 M(
+      -L.o * sum(W) - (L.o - L.w - L.s) * G5 - sum_z(Y, L.k) + kjv * Y[4],
+      (L.e + L.l) * sum(W) + sum_z(X, L.k) + (L.l - L.f) * G5 - kjv * X[4] + (L.l - L.r) * G6 - (L.k - L.h) * X[5],
+      -(L.e + L.l) * sum(Y) - (L.l - L.f) * Y[4] + L.o * sum(X) + (L.o - L.w - L.s) * X[4] + Q4);
   expect_wrench(data.axis[0], F, M);
 }
 
@@ -94,7 +97,8 @@ TEST_F(Fp4Reference, Axis3RollersMatchTheLevelStatics) {
   EXPECT_NEAR(r[3].radial_N, 3046.0, 0.1);  // paper notes 4.6: 3046 N on T4
   const double zs[4] = {L.L3 / 2, L.L3 / 2, -L.L3 / 2, -L.L3 / 2}, ys[4] = {-L.B3 / 2, L.B3 / 2, L.B3 / 2, -L.B3 / 2};
   for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(r[i].axial_N, -w.force.x() / 4 - w.moment.y() * zs[i] / (L.L3 * L.L3) + w.moment.z() * ys[i] / (L.B3 * L.B3), 1e-8);
+    EXPECT_NEAR(r[i].axial_N,
+                -w.force.x() / 4 - w.moment.y() * zs[i] / (L.L3 * L.L3) + w.moment.z() * ys[i] / (L.B3 * L.B3), 1e-8);
   EXPECT_TRUE(r[0].lift_off);
   EXPECT_FALSE(r[3].lift_off);
 }
@@ -115,7 +119,8 @@ TEST_F(Fp4Reference, Axis1RollersMatchTheFourSupportFormula) {
   const double xs[4] = {L.B1 / 2, -L.B1 / 2, -L.B1 / 2, L.B1 / 2}, ys[4] = {-L.L1 / 2, -L.L1 / 2, L.L1 / 2, L.L1 / 2};
   for (int i = 0; i < 4; ++i) {
     const auto& r = data.axis[0].rollers[i];
-    EXPECT_NEAR(r.radial_N, -w.force.z() / 4 - w.moment.x() * ys[i] / (L.L1 * L.L1) + w.moment.y() * xs[i] / (L.B1 * L.B1), 1e-8);
+    EXPECT_NEAR(r.radial_N,
+                -w.force.z() / 4 - w.moment.x() * ys[i] / (L.L1 * L.L1) + w.moment.y() * xs[i] / (L.B1 * L.B1), 1e-8);
     EXPECT_NEAR(r.axial_N, -w.force.y() / 4 - w.moment.z() * xs[i] / (L.B1 * L.B1), 1e-8);
   }
   EXPECT_NEAR(data.axis[0].rollers[3].radial_N, 4668.4, 0.1);  // paper notes 4.6: 4668 N on T12

@@ -70,9 +70,8 @@ Matrix3 rotation_of(const Eigen::Vector4d& q) {
 // MJCF
 
 std::string inertial_xml(const Body& b, const Principal& p) {
-  return "<inertial pos=\"" + vec(b.com) + "\" quat=\"" + num(p.quat[0]) + " " + num(p.quat[1]) + " " +
-         num(p.quat[2]) + " " + num(p.quat[3]) + "\" mass=\"" + num(b.mass) + "\" diaginertia=\"" + vec(p.diag) +
-         "\"/>\n";
+  return "<inertial pos=\"" + vec(b.com) + "\" quat=\"" + num(p.quat[0]) + " " + num(p.quat[1]) + " " + num(p.quat[2]) +
+         " " + num(p.quat[3]) + "\" mass=\"" + num(b.mass) + "\" diaginertia=\"" + vec(p.diag) + "\"/>\n";
 }
 
 std::string build_mjcf(const Case& c) {
@@ -81,8 +80,9 @@ std::string build_mjcf(const Case& c) {
   xml += "<mujoco model=\"crosscheck\">\n";
   xml += "<compiler angle=\"radian\" inertiafromgeom=\"false\" fusestatic=\"false\"/>\n";
   xml += "<option gravity=\"0 0 " + num(-m.gravity) + "\" timestep=\"0.001\">\n";
-  xml += "<flag contact=\"disable\" constraint=\"disable\" equality=\"disable\" limit=\"disable\" "
-         "frictionloss=\"disable\" passive=\"disable\" actuation=\"disable\"/>\n";
+  xml +=
+      "<flag contact=\"disable\" constraint=\"disable\" equality=\"disable\" limit=\"disable\" "
+      "frictionloss=\"disable\" passive=\"disable\" actuation=\"disable\"/>\n";
   xml += "</option>\n<worldbody>\n";
   for (int k = 0; k < m.n_axes(); ++k) {
     const Axis& a = m.axes[k];
@@ -141,10 +141,10 @@ struct Errors {
 };
 
 struct MjResult {
-  std::vector<double> qfrc;          // per axis
-  std::vector<Wrench> centre_load;   // -cfrc_int shifted to p_WO (per axis)
-  std::vector<Vector3> p_WO;         // from MuJoCo's carrier pose (per axis)
-  std::vector<Vector3> com;          // xipos of each of our bodies
+  std::vector<double> qfrc;         // per axis
+  std::vector<Wrench> centre_load;  // -cfrc_int shifted to p_WO (per axis)
+  std::vector<Vector3> p_WO;        // from MuJoCo's carrier pose (per axis)
+  std::vector<Vector3> com;         // xipos of each of our bodies
 };
 
 MjResult run_mujoco(const Case& c) {
@@ -248,11 +248,11 @@ Errors crosscheck(const Case& c) {
     e.drive = std::max(e.drive, drive_err);
     e.wrench = std::max(e.wrench, wrench_err);
     e.centre = std::max(e.centre, centre_err);
-    EXPECT_LT(drive_err, kTol) << c.label << " axis " << k << (rotary ? " (rotary)" : " (linear)")
-                               << ": drive ours " << num(ours.drive) << " vs qfrc_inverse " << num(mj.qfrc[k]);
-    EXPECT_LT(wrench_err, kTol) << c.label << " axis " << k << ": centre load ours F=("
-                                << w.force.transpose() << ") M=(" << w.moment.transpose() << ") vs MuJoCo F=("
-                                << w2.force.transpose() << ") M=(" << w2.moment.transpose() << ")";
+    EXPECT_LT(drive_err, kTol) << c.label << " axis " << k << (rotary ? " (rotary)" : " (linear)") << ": drive ours "
+                               << num(ours.drive) << " vs qfrc_inverse " << num(mj.qfrc[k]);
+    EXPECT_LT(wrench_err, kTol) << c.label << " axis " << k << ": centre load ours F=(" << w.force.transpose()
+                                << ") M=(" << w.moment.transpose() << ") vs MuJoCo F=(" << w2.force.transpose()
+                                << ") M=(" << w2.moment.transpose() << ")";
     EXPECT_LT(centre_err, kTol) << c.label << " axis " << k << ": p_WO ours (" << ours.p_WO.transpose()
                                 << ") vs MuJoCo carrier pose (" << mj.p_WO[k].transpose() << ")";
   }
@@ -461,9 +461,10 @@ TEST(MujocoCrosscheck, RandomChainsMatchInverseDynamics) {
   EXPECT_GT(rotary_axes, 20);
   EXPECT_GT(linear_axes, 20);
   EXPECT_GT(fixed_centres, 20);
-  std::printf("[ crosscheck ] %zu chains (%d linear, %d rotary axes); max relative error: drive %.3g, "
-              "centre load %.3g, p_WO %.3g, mass centres %.3g\n",
-              cases.size(), linear_axes, rotary_axes, worst.drive, worst.wrench, worst.centre, worst.com);
+  std::printf(
+      "[ crosscheck ] %zu chains (%d linear, %d rotary axes); max relative error: drive %.3g, "
+      "centre load %.3g, p_WO %.3g, mass centres %.3g\n",
+      cases.size(), linear_axes, rotary_axes, worst.drive, worst.wrench, worst.centre, worst.com);
   RecordProperty("max_rel_error", num(worst.max()));
 }
 

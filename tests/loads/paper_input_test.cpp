@@ -21,11 +21,13 @@ TEST(PaperInput, LettersOfTheReferenceComeBack) {
   const PaperSetup p = paper_setup(m, paper_case(m));
   const PaperScheme& s = p.input.letters;
   const PaperScheme& given = *m.scheme;
-  const double* got[] = {&s.a, &s.b, &s.c, &s.d, &s.e, &s.f, &s.h, &s.i, &s.j, &s.k, &s.l, &s.r, &s.n, &s.o, &s.p, &s.u, &s.v, &s.s, &s.w};
-  const double* want[] = {&given.a, &given.b, &given.c, &given.d, &given.e, &given.f, &given.h, &given.i, &given.j, &given.k,
-                          &given.l, &given.r, &given.n, &given.o, &given.p, &given.u, &given.v, &given.s, &given.w};
+  const double* got[] = {&s.a, &s.b, &s.c, &s.d, &s.e, &s.f, &s.h, &s.i, &s.j, &s.k,
+                         &s.l, &s.r, &s.n, &s.o, &s.p, &s.u, &s.v, &s.s, &s.w};
+  const double* want[] = {&given.a, &given.b, &given.c, &given.d, &given.e, &given.f, &given.h,
+                          &given.i, &given.j, &given.k, &given.l, &given.r, &given.n, &given.o,
+                          &given.p, &given.u, &given.v, &given.s, &given.w};
   for (size_t i = 0; i < std::size(got); ++i) EXPECT_NEAR(*got[i], *want[i], 1e-12) << i;
-  EXPECT_DOUBLE_EQ(p.input.m[2], 25);  // the flange belongs to the orientation system
+  EXPECT_DOUBLE_EQ(p.input.m[2], 25);                     // the flange belongs to the orientation system
   EXPECT_NEAR(p.input.J_flange, 5 * 0.08 * 0.08, 1e-15);  // the paper's ring m R^2
   EXPECT_NEAR(p.input.J_object, 0.4, 1e-12);
   EXPECT_NEAR(p.input.J_effector, 0.45 + 2 * (0.003 + 5 * 0.0144), 1e-12);
@@ -81,7 +83,8 @@ name = "b"
 axis = "X"
 mass = "1 kg"
 com = ["0 m", "0 m", "0 m"]
-)", "plain.toml");
+)",
+                             "plain.toml");
   try {
     paper_setup(m, State::rest(m));
     FAIL();

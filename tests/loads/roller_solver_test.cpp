@@ -33,8 +33,9 @@ Model four_support_model(bool bilateral, double B, double L) {
   x.a_max = 1;
   x.d_max = 1;
   const Vector3 Z = Vector3::UnitZ(), Y = Vector3::UnitY();
-  x.rollers = {make_roller("T9", {B / 2, -L / 2, 0}, Z, bilateral, Y), make_roller("T10", {-B / 2, -L / 2, 0}, Z, bilateral, Y),
-               make_roller("T11", {-B / 2, L / 2, 0}, Z, bilateral, Y), make_roller("T12", {B / 2, L / 2, 0}, Z, bilateral, Y)};
+  x.rollers = {
+      make_roller("T9", {B / 2, -L / 2, 0}, Z, bilateral, Y), make_roller("T10", {-B / 2, -L / 2, 0}, Z, bilateral, Y),
+      make_roller("T11", {-B / 2, L / 2, 0}, Z, bilateral, Y), make_roller("T12", {B / 2, L / 2, 0}, Z, bilateral, Y)};
   m.axes.push_back(x);
   Body b;
   b.name = "load";
@@ -119,8 +120,9 @@ TEST(RollerSolver, OpposedPairCarriesMomentOnLoadedSide) {
   z.v_max = z.a_max = z.d_max = 1;
   const double L3 = 0.5, B3 = 0.16;
   const Vector3 X = Vector3::UnitX(), Y = Vector3::UnitY();
-  z.rollers = {make_roller("T1", {0, -B3 / 2, L3 / 2}, Y, false, X), make_roller("T2", {0, B3 / 2, L3 / 2}, -Y, false, X),
-               make_roller("T3", {0, B3 / 2, -L3 / 2}, -Y, false, X), make_roller("T4", {0, -B3 / 2, -L3 / 2}, Y, false, X)};
+  z.rollers = {
+      make_roller("T1", {0, -B3 / 2, L3 / 2}, Y, false, X), make_roller("T2", {0, B3 / 2, L3 / 2}, -Y, false, X),
+      make_roller("T3", {0, B3 / 2, -L3 / 2}, -Y, false, X), make_roller("T4", {0, -B3 / 2, -L3 / 2}, Y, false, X)};
   m.axes.push_back(z);
   Body b;
   b.name = "column";

@@ -9,9 +9,9 @@
 namespace gantry {
 
 struct StateOptions {
-  std::string at;      // "X=1200mm,C=90deg": positions from the reference pose; others at 0
-  std::string accel;   // "X=+,Y=-,Z=2m/s^2,C=0": sign of the limit, 0, or a value; others '+'
-  std::string vel;     // "C=2rad/s": velocities; others at 0
+  std::string at;     // "X=1200mm,C=90deg": positions from the reference pose; others at 0
+  std::string accel;  // "X=+,Y=-,Z=2m/s^2,C=0": sign of the limit, 0, or a value; others '+'
+  std::string vel;    // "C=2rad/s": velocities; others at 0
   bool payload = true;
 };
 

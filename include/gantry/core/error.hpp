@@ -37,14 +37,13 @@ class PreconditionError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
-[[noreturn]] void throw_precondition(const char* condition, const std::string& message, const char* file,
-                                     int line);
+[[noreturn]] void throw_precondition(const char* condition, const std::string& message, const char* file, int line);
 
 }  // namespace gantry
 
 // Checks a precondition of the library API; never compiled out. Throws gantry::PreconditionError
 // naming the condition, the message, and the source location.
-#define GANTRY_THROW_UNLESS(condition, message)                              \
-  do {                                                                       \
+#define GANTRY_THROW_UNLESS(condition, message)                                                \
+  do {                                                                                         \
     if (!(condition)) ::gantry::throw_precondition(#condition, (message), __FILE__, __LINE__); \
   } while (false)

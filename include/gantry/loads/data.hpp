@@ -17,17 +17,17 @@ struct RollerLoad {
 };
 
 struct AxisLoads {
-  Vector3 p_WO = Vector3::Zero();  // calculus centre, world [m]
-  Wrench centre_load_W;            // load of the outboard bodies on the support, at the centre,
-                                   // world axes [N, N*m]
-  double drive = 0;                // force (linear) along +direction [N], or torque (rotary) about
-                                   // +direction [N*m], that the drive applies, friction excluded
-  double per_drive = 0;            // drive / count
-  double friction_N = 0;           // guide friction force magnitude (linear axes) [N]
-  Wrench guide_load_W;             // what is left for the guides after the drive, at the centre [N, N*m]
-  std::vector<RollerLoad> rollers; // (axis.rollers.size())
-  bool balanced = true;            // false: the rollers cannot hold the guide load (the member tips)
-  double unbalanced = 0;           // norm of the wrench the rollers could not balance [N or N*m]
+  Vector3 p_WO = Vector3::Zero();   // calculus centre, world [m]
+  Wrench centre_load_W;             // load of the outboard bodies on the support, at the centre,
+                                    // world axes [N, N*m]
+  double drive = 0;                 // force (linear) along +direction [N], or torque (rotary) about
+                                    // +direction [N*m], that the drive applies, friction excluded
+  double per_drive = 0;             // drive / count
+  double friction_N = 0;            // guide friction force magnitude (linear axes) [N]
+  Wrench guide_load_W;              // what is left for the guides after the drive, at the centre [N, N*m]
+  std::vector<RollerLoad> rollers;  // (axis.rollers.size())
+  bool balanced = true;             // false: the rollers cannot hold the guide load (the member tips)
+  double unbalanced = 0;            // norm of the wrench the rollers could not balance [N or N*m]
 };
 
 struct Data {
@@ -45,7 +45,7 @@ struct Data {
   std::vector<Wrench> body_load_W;
 
   // written by reduce_loads_to_centres (centre and centre_load) and distribute_loads (the rest)
-  std::vector<AxisLoads> axis;     // (n_axes)
+  std::vector<AxisLoads> axis;  // (n_axes)
 
   explicit Data(const Model& model);
 };

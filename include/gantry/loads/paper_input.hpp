@@ -13,7 +13,7 @@ namespace gantry {
 struct PaperSetup {
   PaperInput input;
   int axis_X = -1, axis_Y = -1, axis_Z = -1, axis_C = -1;  // model axes of the paper's axes 1..4
-  std::vector<std::string> notes;  // what the paper's form could not represent (warnings)
+  std::vector<std::string> notes;                          // what the paper's form could not represent (warnings)
 };
 
 // Needs bodies with the roles object, effector, orientation (and optionally flange), vertical,

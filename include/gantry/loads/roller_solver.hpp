@@ -6,9 +6,9 @@
 namespace gantry {
 
 struct RollerSolution {
-  RollerVector x;          // reactions, one per unknown of the system [N]
-  bool balanced = true;    // false: no admissible reactions balance the load
-  double unbalanced = 0;   // norm of A x - b left over (forces in N, moments divided by the layout's lever)
+  RollerVector x;         // reactions, one per unknown of the system [N]
+  bool balanced = true;   // false: no admissible reactions balance the load
+  double unbalanced = 0;  // norm of A x - b left over (forces in N, moments divided by the layout's lever)
 };
 
 // Solves  min |x|^2  subject to  A x = b  and  x_i >= 0 for the unilateral unknowns.

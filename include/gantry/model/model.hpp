@@ -25,11 +25,11 @@ enum class AxisKind { linear, rotary };
 // link as its axis' calculus centre.
 struct Roller {
   std::string name;
-  Vector3 p_OR = Vector3::Zero();  // contact point relative to the calculus centre O [m]
+  Vector3 p_OR = Vector3::Zero();     // contact point relative to the calculus centre O [m]
   Vector3 radial = Vector3::UnitZ();  // unit direction in which it pushes the moving element
-  bool has_axial = false;          // true: also carries load along `axial`, in both senses
-  Vector3 axial = Vector3::Zero();  // unit axle direction (when has_axial)
-  bool bilateral = false;          // false: cam follower, radial load >= 0 only
+  bool has_axial = false;             // true: also carries load along `axial`, in both senses
+  Vector3 axial = Vector3::Zero();    // unit axle direction (when has_axial)
+  bool bilateral = false;             // false: cam follower, radial load >= 0 only
   SourcePosition source;
 };
 
@@ -65,10 +65,10 @@ struct Axis {
 // A rigid body carried by one axis (and so by every axis inboard of it).
 struct Body {
   std::string name;
-  std::string role;   // the paper's body: object, effector, orientation, vertical, carriage, beam; or ""
-  int axis = 0;       // index of the innermost axis that moves it
-  double mass = 0;    // [kg]
-  Vector3 com = Vector3::Zero();      // mass centre at the reference pose [m]
+  std::string role;               // the paper's body: object, effector, orientation, vertical, carriage, beam; or ""
+  int axis = 0;                   // index of the innermost axis that moves it
+  double mass = 0;                // [kg]
+  Vector3 com = Vector3::Zero();  // mass centre at the reference pose [m]
   Matrix3 inertia = Matrix3::Zero();  // about the mass centre, world axes at the reference pose [kg*m^2]
   std::optional<Shape> shape;         // when the inertia came from a shape (kept for reports)
   bool payload = false;               // the manipulated object, switched on and off by later work
@@ -86,17 +86,17 @@ struct ExternalLoad {
 // The paper's distances as the user gave them in the [scheme] form, section 3.3 ("all in mm",
 // here in m). The masses and the axis-4 data become bodies of the model.
 struct PaperScheme {
-  double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0, h = 0, i = 0, j = 0, k = 0, l = 0, r = 0, n = 0,
-         o = 0, p = 0, u = 0, v = 0, s = 0, w = 0;
+  double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0, h = 0, i = 0, j = 0, k = 0, l = 0, r = 0, n = 0, o = 0, p = 0, u = 0,
+         v = 0, s = 0, w = 0;
   double L1 = 0, L2 = 0, L3 = 0, B1 = 0, B2 = 0, B3 = 0;
 };
 
 struct Model {
   std::string name;
-  std::string source_file;      // the file it was compiled from ("<fp4>" for the embedded one)
-  double gravity = 9.81;        // magnitude, along -Z [m/s^2]
-  double friction = 0;          // rolling friction coefficient of the guides [-]
-  std::vector<Axis> axes;       // chain order, base outwards
+  std::string source_file;  // the file it was compiled from ("<fp4>" for the embedded one)
+  double gravity = 9.81;    // magnitude, along -Z [m/s^2]
+  double friction = 0;      // rolling friction coefficient of the guides [-]
+  std::vector<Axis> axes;   // chain order, base outwards
   std::vector<Body> bodies;
   std::vector<ExternalLoad> loads;
   std::optional<PaperScheme> scheme;  // present when the file used the [scheme] form

@@ -18,12 +18,12 @@ using RollerVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRollerUnkno
 // that equilibrium of the moving element is A x = -(guide load).
 struct RollerSystem {
   RollerMatrix A;
-  RollerPinv A_pinv;                 // minimum-norm solution operator (bilateral relaxation)
-  std::vector<int> roller;           // roller index of each unknown
-  std::vector<bool> is_axial;        // unknown is the roller's axial load
-  std::vector<bool> unilateral;      // unknown must be >= 0 (a cam follower's radial load)
+  RollerPinv A_pinv;             // minimum-norm solution operator (bilateral relaxation)
+  std::vector<int> roller;       // roller index of each unknown
+  std::vector<bool> is_axial;    // unknown is the roller's axial load
+  std::vector<bool> unilateral;  // unknown must be >= 0 (a cam follower's radial load)
   bool any_unilateral = false;
-  double length_scale = 1;           // typical lever of the layout [m], balances forces and moments
+  double length_scale = 1;  // typical lever of the layout [m], balances forces and moments
 };
 
 }  // namespace gantry

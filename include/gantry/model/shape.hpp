@@ -12,9 +12,9 @@ namespace gantry {
 struct Shape {
   enum class Kind { point, solid_cylinder, ring, disc, box };
   Kind kind = Kind::point;
-  double radius = 0;        // solid cylinder, disc; outer radius of a ring [m]
-  double inner_radius = 0;  // ring [m]
-  double length = 0;        // cylinder and ring along Z; disc thickness [m]
+  double radius = 0;               // solid cylinder, disc; outer radius of a ring [m]
+  double inner_radius = 0;         // ring [m]
+  double length = 0;               // cylinder and ring along Z; disc thickness [m]
   Vector3 size = Vector3::Zero();  // box edges along X, Y, Z [m]
 };
 
