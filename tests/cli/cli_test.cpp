@@ -1,0 +1,497 @@
+// Tests of the gantry command line: runs the built binary (GANTRY_BINARY) with its standard
+// output and error redirected to files of a temporary directory.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kSourceDir = GANTRY_SOURCE_DIR;
+const fs::path kInvalidDir = kSourceDir / "tests" / "data" / "invalid";
+constexpr double pi = std::numbers::pi;
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+// A temporary working directory per test, removed at its end.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("gantry_cli_test_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // runs `gantry <args>` (args already quoted for the shell)
+  Result run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = shell_quote(GANTRY_BINARY) + " " + args + " >" + shell_quote(out.string()) + " 2>" +
+                            shell_quote(err.string()) + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_text(out);
+    r.err = read_text(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  // runs it and parses the JSON it prints, failing the test unless it exits 0
+  json run_json(const std::string& args) const {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+    try {
+      return json::parse(r.out);
+    } catch (const json::exception& e) {
+      ADD_FAILURE() << args << ": not JSON: " << e.what() << "\n" << r.out.substr(0, 500);
+      return json::object();
+    }
+  }
+
+  fs::path file(const std::string& name) const { return dir_ / name; }
+  std::string q(const std::string& name) const { return shell_quote(file(name).string()); }
+
+  fs::path dir_;
+};
+
+constexpr const char* kVerticalSlide = R"(name = "slide at rest"
+[[axis]]
+name = "Z"
+direction = [0, 0, 1]
+range = ["0 mm", "500 mm"]
+v_max = "30 m/min"
+t_acc = "0.5 s"
+
+[[body]]
+name = "slide"
+axis = "Z"
+mass = "10 kg"
+com = ["0 mm", "0 mm", "0 mm"]
+)";
+
+void expect_vec(const json& v, double x, double y, double z, const std::string& what, double tol = 1e-9) {
+  ASSERT_TRUE(v.is_array()) << what;
+  ASSERT_EQ(v.size(), 3u) << what;
+  EXPECT_NEAR(v[0].get<double>(), x, tol) << what;
+  EXPECT_NEAR(v[1].get<double>(), y, tol) << what;
+  EXPECT_NEAR(v[2].get<double>(), z, tol) << what;
+}
+
+// ---- the reference, as a table ----
+
+TEST_F(CliTest, LoadsPrintsTablesWithUnits) {
+  const Result r = run("loads");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("GUDEL FP 4 reference (assumed data): loads by the corrected method"), std::string::npos);
+  for (const char* s : {"[N]", "[N*m]", "[mm]", "[kg]", "Fx [N]", "Mz [N*m]", "O1", "O2", "O3", "O4", "T1 ", "T9 ",
+                        "T12", "Rollers of axis X", "Drives"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << "missing " << s;
+  // the drive of axis X: 3940 N over two racks
+  EXPECT_NE(r.out.find("3940.0 N"), std::string::npos);
+  EXPECT_NE(r.out.find("1970.0 N"), std::string::npos);
+  // warnings go to the standard error, not into the table
+  EXPECT_NE(r.err.find("warning: roller T5 of axis Y lifts off"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("warning:"), std::string::npos);
+}
+
+TEST_F(CliTest, PaperMethodTable) {
+  const Result r = run("loads --method paper");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("loads by the paper's printed formulas"), std::string::npos);
+  EXPECT_NE(r.out.find("Axis-4 inertial torque M_z4"), std::string::npos);
+  EXPECT_NE(r.out.find("[N*m]"), std::string::npos);
+  EXPECT_EQ(r.out.find("\nT12 "), std::string::npos);  // the paper has no axis-1 roller formulas
+  EXPECT_NE(r.out.find("\nT8 "), std::string::npos);
+  EXPECT_NE(r.out.find("\nT1 "), std::string::npos);
+}
+
+// ---- JSON ----
+
+TEST_F(CliTest, JsonHasTheDocumentedKeys) {
+  const json j = run_json("loads --format json");
+  ASSERT_TRUE(j.is_object());
+  EXPECT_EQ(j.at("scenario"), "GUDEL FP 4 reference (assumed data)");
+  EXPECT_EQ(j.at("method"), "corrected");
+  for (const char* axis : {"X", "Y", "Z", "C"}) {
+    SCOPED_TRACE(axis);
+    const json& s = j.at("state").at(axis);
+    for (const char* k : {"position", "velocity", "acceleration"}) EXPECT_TRUE(s.at(k).is_number()) << k;
+    const json& c = j.at("centres").at(axis);
+    EXPECT_TRUE(c.at("name").is_string());
+    EXPECT_EQ(c.at("point_m").size(), 3u);
+    EXPECT_EQ(c.at("force_N").size(), 3u);
+    EXPECT_EQ(c.at("moment_Nm").size(), 3u);
+    const json& d = j.at("drives").at(axis);
+    if (std::string(axis) == "C") {
+      EXPECT_TRUE(d.at("torque_Nm").is_number());
+      EXPECT_FALSE(d.contains("force_N"));
+    } else {
+      EXPECT_TRUE(d.at("force_N").is_number());
+      EXPECT_TRUE(d.at("per_drive_N").is_number());
+      EXPECT_TRUE(d.at("friction_N").is_number());
+      EXPECT_FALSE(d.contains("torque_Nm"));
+    }
+    ASSERT_TRUE(j.at("rollers").at(axis).is_array());
+    for (const json& roller : j.at("rollers").at(axis)) {
+      EXPECT_TRUE(roller.at("name").is_string());
+      EXPECT_TRUE(roller.at("radial_N").is_number());
+      EXPECT_TRUE(roller.at("axial_N").is_number());
+    }
+  }
+}
+
+TEST_F(CliTest, JsonValuesOfTheReference) {
+  const json j = run_json("loads --format json");
+  // default accelerations: every axis at its limit, '+'
+  EXPECT_DOUBLE_EQ(j["state"]["X"]["acceleration"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(j["state"]["Z"]["acceleration"].get<double>(), 2.5);
+  EXPECT_NEAR(j["state"]["C"]["acceleration"].get<double>(), 2 * pi / 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(j["state"]["Y"]["position"].get<double>(), 0.0);
+  EXPECT_EQ(j["centres"]["Z"]["name"], "O1");
+  EXPECT_EQ(j["centres"]["X"]["name"], "O3");
+  expect_vec(j["centres"]["Z"]["point_m"], 0.4, 1.6, 0.3, "O1");
+  expect_vec(j["centres"]["C"]["point_m"], 0.52, 1.6, -1.3, "O4");
+  // at O3: all 985 kg under gravity, the Z-borne 235 kg accelerated up at 2.5 m/s^2, everything
+  // but the beam along Y at 4 m/s^2 and everything along X at 4 m/s^2
+  const json& f = j["centres"]["X"]["force_N"];
+  EXPECT_NEAR(f[0].get<double>(), -985 * 4.0, 1e-9);
+  EXPECT_NEAR(f[1].get<double>(), -385 * 4.0, 1e-9);
+  EXPECT_NEAR(f[2].get<double>(), -985 * 9.81 - 235 * 2.5, 1e-9);
+  EXPECT_NEAR(j["drives"]["X"]["force_N"].get<double>(), 3940, 1e-9);
+  EXPECT_NEAR(j["drives"]["X"]["per_drive_N"].get<double>(), 1970, 1e-9);
+  EXPECT_EQ(j["drives"]["X"]["count"], 2);
+  // the rollers, with lift_off only on the flagged ones
+  std::vector<std::string> names;
+  std::set<std::string> lifted;
+  for (const char* axis : {"X", "Y", "Z"})
+    for (const json& r : j["rollers"][axis]) {
+      names.push_back(r["name"]);
+      if (r.contains("lift_off")) {
+        EXPECT_EQ(r["lift_off"], true) << r["name"];
+        EXPECT_NEAR(r["radial_N"].get<double>(), 0, 1e-6) << r["name"];
+        lifted.insert(r["name"]);
+      } else {
+        EXPECT_GT(r["radial_N"].get<double>(), 1.0) << r["name"];
+      }
+    }
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"T9", "T10", "T11", "T12", "T5", "T6", "T7", "T8", "T1", "T2", "T3", "T4"}));
+  EXPECT_EQ(lifted, (std::set<std::string>{"T1", "T3", "T5", "T7"}));
+  EXPECT_TRUE(j["rollers"]["C"].empty());
+  const json& w = j["warnings"];
+  EXPECT_NE(std::find(w.begin(), w.end(), "warning: roller T5 of axis Y lifts off"), w.end()) << w.dump();
+}
+
+TEST_F(CliTest, BodyAtRestOnAVerticalAxis) {
+  write_text(file("slide.toml"), kVerticalSlide);
+  const json j = run_json("loads " + q("slide.toml") + " --accel Z=0 --format json");
+  EXPECT_EQ(j["scenario"], "slide at rest");
+  EXPECT_DOUBLE_EQ(j["state"]["Z"]["acceleration"].get<double>(), 0.0);
+  EXPECT_EQ(j["centres"]["Z"]["name"], "Z");
+  expect_vec(j["centres"]["Z"]["force_N"], 0, 0, -98.1, "centre force");
+  expect_vec(j["centres"]["Z"]["moment_Nm"], 0, 0, 0, "centre moment");
+  EXPECT_NEAR(j["drives"]["Z"]["force_N"].get<double>(), 98.1, 1e-9);
+  EXPECT_NEAR(j["drives"]["Z"]["per_drive_N"].get<double>(), 98.1, 1e-9);
+  EXPECT_DOUBLE_EQ(j["drives"]["Z"]["friction_N"].get<double>(), 0.0);
+  EXPECT_TRUE(j["rollers"]["Z"].is_array());
+  EXPECT_TRUE(j["rollers"]["Z"].empty());
+  // accelerated upwards at the limit (0.5 m/s over 0.5 s): 10 kg * (9.81 + 1) m/s^2
+  const json up = run_json("loads " + q("slide.toml") + " --format json");
+  EXPECT_NEAR(up["drives"]["Z"]["force_N"].get<double>(), 108.1, 1e-9);
+  const json down = run_json("loads " + q("slide.toml") + " --accel Z=- --format json");
+  EXPECT_NEAR(down["drives"]["Z"]["force_N"].get<double>(), 88.1, 1e-9);
+}
+
+TEST_F(CliTest, PaperMethodJson) {
+  const json j = run_json("loads --method paper --format json");
+  EXPECT_EQ(j.at("method"), "paper");
+  EXPECT_EQ(j.at("scenario"), "GUDEL FP 4 reference (assumed data)");
+  ASSERT_TRUE(j.at("rollers").at("X").is_array());
+  EXPECT_EQ(j.at("rollers").at("X"), json::array());
+  EXPECT_EQ(j.at("rollers").at("Y").size(), 4u);
+  EXPECT_EQ(j.at("rollers").at("Z").size(), 4u);
+  EXPECT_EQ(j["rollers"]["Z"][0]["name"], "T1");
+  EXPECT_TRUE(j.at("drives").at("C").at("torque_Nm").is_number());
+  EXPECT_TRUE(j.at("drives").at("X").at("force_N").is_number());
+  EXPECT_EQ(j["centres"]["Z"]["name"], "O1");
+  // the printed formulas give the same forces at O1 as the corrected method
+  const json c = run_json("loads --format json");
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(j["centres"]["Z"]["force_N"][i].get<double>(), c["centres"]["Z"]["force_N"][i].get<double>(), 1e-6);
+}
+
+// ---- CSV ----
+
+TEST_F(CliTest, Csv) {
+  const Result r = run("loads --format csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("quantity,value\n", 0), 0u) << r.out.substr(0, 80);
+  const size_t at = r.out.find("\ncentres.X.force_N.x,");
+  ASSERT_NE(at, std::string::npos);
+  const size_t comma = r.out.find(',', at);
+  EXPECT_NEAR(std::stod(r.out.substr(comma + 1)), -3940, 1e-9);
+  EXPECT_NE(r.out.find("\nrollers.Y.T5.lift_off,1\n"), std::string::npos);
+  EXPECT_NE(r.out.find("\ndrives.C.torque_Nm,"), std::string::npos);
+  // every line is "key,value"
+  std::istringstream lines(r.out);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    ++n;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 1) << line;
+  }
+  EXPECT_GT(n, 50);
+}
+
+// ---- the motion state ----
+
+TEST_F(CliTest, StateOptions) {
+  const json j = run_json("loads --at X=1200mm,C=90deg --accel X=-,Y=0 --vel C=2rad/s --format json");
+  const json& s = j["state"];
+  EXPECT_DOUBLE_EQ(s["X"]["position"].get<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(s["X"]["velocity"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["X"]["acceleration"].get<double>(), -4.0);
+  EXPECT_DOUBLE_EQ(s["Y"]["position"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["Y"]["acceleration"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s["Z"]["acceleration"].get<double>(), 2.5);  // others '+'
+  EXPECT_DOUBLE_EQ(s["C"]["position"].get<double>(), pi / 2);
+  EXPECT_DOUBLE_EQ(s["C"]["velocity"].get<double>(), 2.0);
+  EXPECT_NEAR(s["C"]["acceleration"].get<double>(), 2 * pi / 0.3, 1e-12);
+  // the centres moved with X
+  expect_vec(j["centres"]["Z"]["point_m"], 1.6, 1.6, 0.3, "O1 after X = 1200 mm");
+  // braking X: the inertia force on the whole robot now points +X; no Y acceleration
+  EXPECT_NEAR(j["centres"]["X"]["force_N"][0].get<double>(), 985 * 4.0, 1e-9);
+  EXPECT_NEAR(j["centres"]["X"]["force_N"][1].get<double>(), 0.0, 1e-9);
+}
+
+TEST_F(CliTest, StateOutsideTheRangeWarns) {
+  const Result r = run("loads --at Z=1500mm --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --at Z=1500mm is outside the axis' range"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, PayloadOff) {
+  const json on = run_json("loads --format json");
+  const json off = run_json("loads --payload off --format json");
+  EXPECT_EQ(off["payload"], false);
+  EXPECT_DOUBLE_EQ(off["bodies"]["object"]["mass_kg"].get<double>(), 0.0);
+  // 80 kg less at O4: 80 * (9.81 + 2.5) N less downwards
+  EXPECT_NEAR(off["centres"]["C"]["force_N"][2].get<double>() - on["centres"]["C"]["force_N"][2].get<double>(),
+              80 * (9.81 + 2.5), 1e-9);
+}
+
+// ---- the two forms of the example give the same loads ----
+
+TEST_F(CliTest, ExampleFormsGiveIdenticalLoads) {
+  const Result paper_form = run("example -o " + q("scheme.toml"));
+  ASSERT_EQ(paper_form.code, 0) << paper_form.err;
+  EXPECT_TRUE(paper_form.out.empty());
+  const Result general_form = run("example --general -o " + q("general.toml"));
+  ASSERT_EQ(general_form.code, 0) << general_form.err;
+  const std::string scheme_text = read_text(file("scheme.toml"));
+  const std::string general_text = read_text(file("general.toml"));
+  EXPECT_EQ(scheme_text, read_text(kSourceDir / "data" / "fp4.toml"));
+  EXPECT_NE(scheme_text.find("[scheme]"), std::string::npos);
+  EXPECT_EQ(general_text.find("[scheme]"), std::string::npos);
+  EXPECT_NE(general_text.find("[[body]]"), std::string::npos);
+  // the same text on the standard output
+  EXPECT_EQ(run("example").out, scheme_text);
+  EXPECT_EQ(run("example --general").out, general_text);
+
+  const std::string state = " --at X=300mm,Y=-800mm,Z=400mm,C=30deg --vel C=1rad/s,Y=1m/s --accel Y=-";
+  for (const char* method : {"corrected", "paper"}) {
+    SCOPED_TRACE(method);
+    for (const std::string& st : {std::string(), state}) {
+      json a = run_json("loads " + q("scheme.toml") + " --method " + method + " --format json" + st);
+      json b = run_json("loads " + q("general.toml") + " --method " + method + " --format json" + st);
+      EXPECT_EQ(a["method"], method);
+      ASSERT_TRUE(a.contains("scenario"));
+      ASSERT_TRUE(b.contains("scenario"));
+      a.erase("scenario");
+      b.erase("scenario");
+      EXPECT_EQ(a, b) << "first difference: " << json::diff(a, b).dump().substr(0, 600);
+      // and the same as the embedded reference
+      json ref = run_json(std::string("loads --method ") + method + " --format json" + st);
+      ref.erase("scenario");
+      EXPECT_EQ(a, ref) << json::diff(a, ref).dump().substr(0, 600);
+    }
+  }
+}
+
+// ---- bad input: exit 2, the message on the standard error, no output file ----
+
+struct Expectation {
+  fs::path path;
+  std::string message;  // with the basename as the file
+};
+
+std::vector<Expectation> invalid_files() {
+  std::vector<Expectation> out;
+  if (!fs::is_directory(kInvalidDir)) return out;
+  for (const auto& e : fs::directory_iterator(kInvalidDir)) {
+    if (e.path().extension() != ".toml") continue;
+    const std::string text = read_text(e.path());
+    const std::string first = text.substr(0, text.find('\n'));
+    const std::string prefix = "# expect: ";
+    if (first.rfind(prefix, 0) == 0) out.push_back({e.path(), first.substr(prefix.size())});
+  }
+  std::sort(out.begin(), out.end(), [](const Expectation& a, const Expectation& b) { return a.path < b.path; });
+  return out;
+}
+
+TEST_F(CliTest, InvalidFilesExitTwoWithTheMessage) {
+  const std::vector<Expectation> cases = invalid_files();
+  ASSERT_GE(cases.size(), 20u);
+  for (const Expectation& c : cases) {
+    SCOPED_TRACE(c.path.filename().string());
+    const std::string base = c.path.filename().string();
+    ASSERT_EQ(c.message.rfind(base, 0), 0u) << c.message;
+    // the CLI names the file as it was given
+    const std::string expected = c.path.string() + c.message.substr(base.size()) + "\n";
+    const Result r = run("loads " + shell_quote(c.path.string()) + " -o " + q("out.json"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, expected);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(fs::exists(file("out.json")));
+    EXPECT_FALSE(fs::exists(file("out.json.tmp-gantry")));
+  }
+}
+
+TEST_F(CliTest, InvalidFileWithoutOutputOption) {
+  const fs::path p = kInvalidDir / "bad_mass_unit.toml";
+  ASSERT_TRUE(fs::exists(p));
+  const Result r = run("loads " + shell_quote(p.string()) + " --format json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err, p.string() + ":7:8: error: body 1: 'mass': \"12 m\" is a length, expected a mass, like \"80 kg\"\n");
+}
+
+TEST_F(CliTest, UnknownAxisInAt) {
+  const Result r = run("loads --at Q=12mm -o " + q("out.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(r.err, "gantry loads: error: --at 'Q=12mm': no axis named 'Q', expected one of X, Y, Z, C\n");
+  EXPECT_FALSE(fs::exists(file("out.json")));
+}
+
+TEST_F(CliTest, BareNumberInAt) {
+  const Result r = run("loads --at X=12 -o " + q("out.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "gantry loads: error: --at X=12: \"12\" is a plain number, expected a length, like \"1200 mm\"\n");
+  EXPECT_FALSE(fs::exists(file("out.json")));
+}
+
+TEST_F(CliTest, OtherBadStateOptions) {
+  struct Case {
+    const char* args;
+    const char* err;
+  };
+  const Case cases[] = {
+      {"--at C=90mm", "gantry loads: error: --at C=90mm: \"90mm\" is a length, expected an angle, like \"90 deg\"\n"},
+      {"--at X", "gantry loads: error: --at 'X': expected AXIS=VALUE entries separated by commas\n"},
+      {"--at X=1mm,X=2mm", "gantry loads: error: --at: axis 'X' named twice, expected each axis once\n"},
+      {"--vel X=2rad/s",
+       "gantry loads: error: --vel X=2rad/s: \"2rad/s\" is an angular speed, expected a speed, like \"150 m/min\"\n"},
+      // no "expected ..." here: see the report
+      {"--accel X=fast", "gantry loads: error: --accel X=fast: \"fast\" does not start with a number\n"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(std::string("loads ") + c.args + " -o " + q("out.json"));
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_EQ(r.err, c.err) << c.args;
+    EXPECT_FALSE(fs::exists(file("out.json"))) << c.args;
+  }
+}
+
+TEST_F(CliTest, MissingFile) {
+  const std::string p = file("nowhere.toml").string();
+  const Result r = run("loads " + shell_quote(p) + " -o " + q("out.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, p + ": error: cannot open the file, expected a readable scenario file\n");
+  EXPECT_FALSE(fs::exists(file("out.json")));
+}
+
+TEST_F(CliTest, BadOptionValues) {
+  const Result fmt = run("loads --format xml");
+  EXPECT_EQ(fmt.code, 2);
+  EXPECT_NE(fmt.err.find("--format: xml not in {table,json,csv}"), std::string::npos) << fmt.err;
+  const Result method = run("loads --method exact");
+  EXPECT_EQ(method.code, 2);
+  EXPECT_NE(method.err.find("--method"), std::string::npos) << method.err;
+  const Result none = run("");
+  EXPECT_EQ(none.code, 2);
+}
+
+// ---- output to a file ----
+
+TEST_F(CliTest, OutputFileHoldsWhatStdoutWould) {
+  const Result to_stdout = run("loads --format json");
+  ASSERT_EQ(to_stdout.code, 0);
+  const Result to_file = run("loads --format json -o " + q("out.json"));
+  ASSERT_EQ(to_file.code, 0) << to_file.err;
+  EXPECT_TRUE(to_file.out.empty());
+  EXPECT_EQ(read_text(file("out.json")), to_stdout.out);
+  EXPECT_FALSE(fs::exists(file("out.json.tmp-gantry")));
+  // a later failing run leaves the earlier file untouched
+  const Result bad = run("loads --at X=12 -o " + q("out.json"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(read_text(file("out.json")), to_stdout.out);
+}
+
+// ---- help ----
+
+TEST_F(CliTest, Help) {
+  const Result loads = run("loads --help");
+  EXPECT_EQ(loads.code, 0);
+  EXPECT_NE(loads.out.find("Usage"), std::string::npos);
+  for (const char* opt : {"--at", "--accel", "--vel", "--method", "--format", "--payload", "--output"})
+    EXPECT_NE(loads.out.find(opt), std::string::npos) << opt;
+  const Result example = run("example --help");
+  EXPECT_EQ(example.code, 0);
+  EXPECT_NE(example.out.find("--general"), std::string::npos);
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.out.find("loads"), std::string::npos);
+  EXPECT_NE(top.out.find("example"), std::string::npos);
+}
+
+}  // namespace

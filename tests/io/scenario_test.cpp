@@ -1,0 +1,643 @@
+// Tests of include/gantry/io/scenario.hpp (compile_scenario, load_scenario_file, load_reference)
+// and include/gantry/io/writer.hpp (general_form_toml), with the data-driven error cases of
+// tests/data/invalid/*.toml: the first line of each is "# expect: <exact what() of the InputError>".
+#include "gantry/io/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gantry/core/error.hpp"
+#include "gantry/io/writer.hpp"
+
+namespace gantry {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = GANTRY_SOURCE_DIR;
+const fs::path kInvalidDir = kSourceDir / "tests" / "data" / "invalid";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void expect_vec(const Vector3& v, double x, double y, double z, const char* what) {
+  EXPECT_NEAR(v.x(), x, 1e-12) << what;
+  EXPECT_NEAR(v.y(), y, 1e-12) << what;
+  EXPECT_NEAR(v.z(), z, 1e-12) << what;
+}
+
+// the what() of the InputError that compile_scenario throws ("" when none)
+std::string compile_error(const std::string& text, const std::string& file = "test.toml") {
+  try {
+    compile_scenario(text, file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A temporary directory, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            (std::string("gantry_scenario_test_") + info->test_suite_name() + "_" + info->name() + "_" +
+             std::to_string(std::hash<std::string>{}(fs::current_path().string()) % 100000));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  fs::path write(const std::string& name, const std::string& content) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// ---- the embedded reference ----
+
+TEST(Reference, EmbeddedTextIsDataFp4Toml) {
+  const std::string on_disk = read_text(kSourceDir / "data" / "fp4.toml");
+  ASSERT_FALSE(on_disk.empty());
+  EXPECT_EQ(std::string(embedded_fp4_toml()), on_disk);
+  EXPECT_STREQ(kReferenceFile, "fp4.toml");
+}
+
+TEST(Reference, CompilesToFourAxes) {
+  const Model m = load_reference();
+  EXPECT_EQ(m.name, "GUDEL FP 4 reference (assumed data)");
+  EXPECT_EQ(m.source_file, "fp4.toml");
+  EXPECT_DOUBLE_EQ(m.gravity, 9.81);
+  EXPECT_DOUBLE_EQ(m.friction, 0.01);
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  ASSERT_EQ(m.n_axes(), 4);
+  const char* names[4] = {"X", "Y", "Z", "C"};
+  const char* centres[4] = {"O3", "O2", "O1", "O4"};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(m.axes[k].name, names[k]);
+    EXPECT_EQ(m.axes[k].centre_name, centres[k]);
+    EXPECT_EQ(m.axis_index(names[k]), k);
+  }
+  EXPECT_EQ(m.axes[0].kind, AxisKind::linear);
+  EXPECT_EQ(m.axes[1].kind, AxisKind::linear);
+  EXPECT_EQ(m.axes[2].kind, AxisKind::linear);
+  EXPECT_EQ(m.axes[3].kind, AxisKind::rotary);
+  expect_vec(m.axes[0].direction, 1, 0, 0, "X direction");
+  expect_vec(m.axes[1].direction, 0, 1, 0, "Y direction");
+  expect_vec(m.axes[2].direction, 0, 0, 1, "Z direction");
+  expect_vec(m.axes[3].direction, 0, 0, 1, "C direction");
+  // motion: 120 m/min over 0.5 s, 75 m/min over 0.5 s, 360 deg/s over 0.3 s
+  EXPECT_DOUBLE_EQ(m.axes[0].v_max, 2.0);
+  EXPECT_DOUBLE_EQ(m.axes[0].a_max, 4.0);
+  EXPECT_DOUBLE_EQ(m.axes[0].d_max, 4.0);
+  EXPECT_DOUBLE_EQ(m.axes[2].v_max, 1.25);
+  EXPECT_DOUBLE_EQ(m.axes[2].a_max, 2.5);
+  EXPECT_DOUBLE_EQ(m.axes[3].v_max, 2 * std::numbers::pi);
+  EXPECT_DOUBLE_EQ(m.axes[3].a_max, 2 * std::numbers::pi / 0.3);
+  EXPECT_DOUBLE_EQ(m.axes[1].range_min, -3.2);
+  EXPECT_DOUBLE_EQ(m.axes[1].range_max, 0.0);
+  EXPECT_DOUBLE_EQ(m.axes[2].range_max, 1.2);
+  EXPECT_DOUBLE_EQ(m.axes[3].range_min, -2 * std::numbers::pi);
+  // two racks on X, one drive elsewhere
+  EXPECT_EQ(m.axes[0].drive.count, 2);
+  EXPECT_EQ(m.axes[1].drive.count, 1);
+  EXPECT_EQ(m.axes[2].drive.count, 1);
+  // Z's rollers sit in the carriage: its centre does not move with the column
+  EXPECT_TRUE(m.axes[0].centre_moves);
+  EXPECT_TRUE(m.axes[1].centre_moves);
+  EXPECT_FALSE(m.axes[2].centre_moves);
+  EXPECT_TRUE(m.axes[3].centre_moves);
+}
+
+TEST(Reference, SevenBodiesIncludingTheFlange) {
+  const Model m = load_reference();
+  struct Expected {
+    const char* name;
+    const char* axis;
+    double mass;
+  };
+  // the orientation system's 25 kg less the 5 kg flange split off onto axis C
+  const Expected expected[] = {{"object", "C", 80}, {"effector", "C", 40}, {"orientation", "Z", 20},
+                               {"flange", "C", 5},  {"vertical", "Z", 90}, {"carriage", "Y", 150},
+                               {"beam", "X", 600}};
+  ASSERT_EQ(m.bodies.size(), 7u);
+  for (size_t b = 0; b < 7; ++b) {
+    EXPECT_EQ(m.bodies[b].name, expected[b].name);
+    EXPECT_EQ(m.bodies[b].role, expected[b].name);
+    EXPECT_EQ(m.axes[m.bodies[b].axis].name, expected[b].axis) << expected[b].name;
+    EXPECT_DOUBLE_EQ(m.bodies[b].mass, expected[b].mass) << expected[b].name;
+    EXPECT_EQ(m.bodies[b].payload, b == 0) << expected[b].name;
+  }
+  double total = 0;
+  for (const Body& b : m.bodies) total += b.mass;
+  EXPECT_DOUBLE_EQ(total, 985.0);  // 80 + 40 + 25 + 90 + 150 + 600
+  // the object is a solid steel cylinder R = 100 mm: Izz = m R^2 / 2
+  ASSERT_TRUE(m.bodies[0].shape.has_value());
+  EXPECT_EQ(m.bodies[0].shape->kind, Shape::Kind::solid_cylinder);
+  EXPECT_NEAR(m.bodies[0].inertia(2, 2), 80 * 0.1 * 0.1 / 2, 1e-12);
+  // effector: 0.45 + 2 (0.003 + 5 * 0.12^2) kg*m^2 about the C axis
+  EXPECT_NEAR(m.bodies[1].inertia(2, 2), 0.6, 1e-12);
+  // the flange is a ring 80/25 mm
+  ASSERT_TRUE(m.bodies[3].shape.has_value());
+  EXPECT_EQ(m.bodies[3].shape->kind, Shape::Kind::ring);
+  EXPECT_NEAR(m.bodies[3].inertia(2, 2), 5 * (0.08 * 0.08 + 0.025 * 0.025) / 2, 1e-12);
+}
+
+TEST(Reference, CoordinateModel) {
+  const Model m = load_reference();
+  ASSERT_EQ(m.n_axes(), 4);
+  ASSERT_EQ(m.bodies.size(), 7u);
+  // O3 at the origin, O1 = (l, o, k), O2 = O1 - (i, w, j), O4 = C3 = O1 + (e, p, -c)
+  expect_vec(m.axes[0].centre_at, 0, 0, 0, "O3");
+  expect_vec(m.axes[2].centre_at, 0.4, 1.6, 0.3, "O1");
+  expect_vec(m.axes[1].centre_at, 0.2, 1.54, 0.2, "O2");
+  expect_vec(m.axes[3].centre_at, 0.52, 1.6, -1.3, "O4");
+  expect_vec(m.axes[3].origin, 0.52, 1.6, -1.3, "C axis origin");
+  // C1 = O1 + (e, n, -a), C2 = O1 + (e, n, -b), C4 = O1 + (e, 0, -d), C5 = O2 + (u, -s, v), C6 = (l - r, 0, k - h)
+  expect_vec(m.bodies[0].com, 0.52, 1.6, -1.65, "object C1");
+  expect_vec(m.bodies[1].com, 0.52, 1.6, -1.5, "effector C2");
+  expect_vec(m.bodies[2].com, 0.52, 1.6, -1.3, "orientation C3");
+  expect_vec(m.bodies[4].com, 0.52, 1.6, -0.3, "vertical C4");
+  expect_vec(m.bodies[5].com, 0.3, 1.46, 0.35, "carriage C5");
+  expect_vec(m.bodies[6].com, 0.03, 0, 0.25, "beam C6");
+  // the letters are kept, f derived as i - u
+  ASSERT_TRUE(m.scheme.has_value());
+  EXPECT_NEAR(m.scheme->f, 0.1, 1e-15);
+  EXPECT_DOUBLE_EQ(m.scheme->L1, 4.0);
+  EXPECT_DOUBLE_EQ(m.scheme->a, 1.95);
+}
+
+TEST(Reference, TwelveRollers) {
+  const Model m = load_reference();
+  ASSERT_EQ(m.n_axes(), 4);
+  // axis 1 (X): T9..T12, axis 2 (Y): T5..T8, axis 3 (Z): T1..T4, none on C
+  const std::vector<std::vector<std::string>> expected = {
+      {"T9", "T10", "T11", "T12"}, {"T5", "T6", "T7", "T8"}, {"T1", "T2", "T3", "T4"}, {}};
+  int total = 0;
+  for (int k = 0; k < 4; ++k) {
+    ASSERT_EQ(m.axes[k].rollers.size(), expected[k].size()) << m.axes[k].name;
+    for (size_t i = 0; i < expected[k].size(); ++i) {
+      EXPECT_EQ(m.axes[k].rollers[i].name, expected[k][i]);
+      EXPECT_TRUE(m.axes[k].rollers[i].has_axial);
+      EXPECT_FALSE(m.axes[k].rollers[i].bilateral);
+      ++total;
+    }
+  }
+  EXPECT_EQ(total, 12);
+  // T9 = (B1/2, -L1/2, 0) pushing up with its axle along Y; T2 = (0, B3/2, L3/2) pushing -Y
+  const Roller& t9 = m.axes[0].rollers[0];
+  expect_vec(t9.p_OR, 0.5, -2.0, 0, "T9");
+  expect_vec(t9.radial, 0, 0, 1, "T9 radial");
+  expect_vec(t9.axial, 0, 1, 0, "T9 axial");
+  const Roller& t2 = m.axes[2].rollers[1];
+  expect_vec(t2.p_OR, 0, 0.08, 0.25, "T2");
+  expect_vec(t2.radial, 0, -1, 0, "T2 radial");
+  const Roller& t7 = m.axes[1].rollers[2];
+  expect_vec(t7.p_OR, 0, 0.225, -0.125, "T7");
+  expect_vec(t7.radial, 0, 0, -1, "T7 radial");
+  // the guide systems are built: one radial and one axial unknown per roller
+  EXPECT_EQ(m.axes[0].guide.A.cols(), 8);
+  EXPECT_EQ(m.axes[3].guide.A.cols(), 0);
+}
+
+// ---- the general form written back ----
+
+// bit-identical doubles, except that -0 and +0 count as the same (see the report: a direction
+// component -0 is written as the TOML integer "-0", which reads back as +0)
+::testing::AssertionResult same_bits(double a, double b) {
+  if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (a == 0 && b == 0))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << std::hexfloat << a << " != " << b;
+}
+
+template <typename Derived>
+::testing::AssertionResult same_bits(const Eigen::MatrixBase<Derived>& a, const Eigen::MatrixBase<Derived>& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << "sizes differ";
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+      if (!same_bits(a(i, j), b(i, j)))
+        return ::testing::AssertionFailure()
+               << "(" << i << "," << j << "): " << std::hexfloat << a(i, j) << " != " << b(i, j);
+  return ::testing::AssertionSuccess();
+}
+
+void expect_same_model(const Model& a, const Model& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_TRUE(same_bits(a.gravity, b.gravity));
+  EXPECT_TRUE(same_bits(a.friction, b.friction));
+  ASSERT_EQ(a.n_axes(), b.n_axes());
+  for (int k = 0; k < a.n_axes(); ++k) {
+    const Axis& x = a.axes[k];
+    const Axis& y = b.axes[k];
+    SCOPED_TRACE("axis " + x.name);
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.kind, y.kind);
+    EXPECT_TRUE(same_bits(x.direction, y.direction));
+    EXPECT_TRUE(same_bits(x.origin, y.origin));
+    EXPECT_TRUE(same_bits(x.range_min, y.range_min));
+    EXPECT_TRUE(same_bits(x.range_max, y.range_max));
+    EXPECT_TRUE(same_bits(x.v_max, y.v_max));
+    EXPECT_TRUE(same_bits(x.a_max, y.a_max));
+    EXPECT_TRUE(same_bits(x.d_max, y.d_max));
+    EXPECT_EQ(x.centre_name, y.centre_name);
+    EXPECT_TRUE(same_bits(x.centre_at, y.centre_at));
+    EXPECT_EQ(x.centre_moves, y.centre_moves);
+    EXPECT_EQ(x.drive.count, y.drive.count);
+    EXPECT_TRUE(same_bits(x.drive.p_OD, y.drive.p_OD));
+    ASSERT_EQ(x.rollers.size(), y.rollers.size());
+    for (size_t i = 0; i < x.rollers.size(); ++i) {
+      const Roller& r = x.rollers[i];
+      const Roller& s = y.rollers[i];
+      SCOPED_TRACE("roller " + r.name);
+      EXPECT_EQ(r.name, s.name);
+      EXPECT_TRUE(same_bits(r.p_OR, s.p_OR));
+      EXPECT_TRUE(same_bits(r.radial, s.radial));
+      EXPECT_EQ(r.has_axial, s.has_axial);
+      EXPECT_TRUE(same_bits(r.axial, s.axial));
+      EXPECT_EQ(r.bilateral, s.bilateral);
+    }
+    EXPECT_TRUE(same_bits(x.guide.A, y.guide.A));
+  }
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  for (size_t i = 0; i < a.bodies.size(); ++i) {
+    const Body& x = a.bodies[i];
+    const Body& y = b.bodies[i];
+    SCOPED_TRACE("body " + x.name);
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.role, y.role);
+    EXPECT_EQ(x.axis, y.axis);
+    EXPECT_TRUE(same_bits(x.mass, y.mass));
+    EXPECT_TRUE(same_bits(x.com, y.com));
+    EXPECT_TRUE(same_bits(x.inertia, y.inertia));
+    EXPECT_EQ(x.payload, y.payload);
+    ASSERT_EQ(x.shape.has_value(), y.shape.has_value());
+    if (x.shape) {
+      EXPECT_EQ(x.shape->kind, y.shape->kind);
+      EXPECT_TRUE(same_bits(x.shape->radius, y.shape->radius));
+      EXPECT_TRUE(same_bits(x.shape->inner_radius, y.shape->inner_radius));
+      EXPECT_TRUE(same_bits(x.shape->length, y.shape->length));
+      EXPECT_TRUE(same_bits(x.shape->size, y.shape->size));
+    }
+  }
+  ASSERT_EQ(a.loads.size(), b.loads.size());
+  for (size_t i = 0; i < a.loads.size(); ++i) {
+    EXPECT_EQ(a.loads[i].body, b.loads[i].body);
+    EXPECT_TRUE(same_bits(a.loads[i].point, b.loads[i].point));
+    EXPECT_TRUE(same_bits(a.loads[i].force, b.loads[i].force));
+    EXPECT_TRUE(same_bits(a.loads[i].moment, b.loads[i].moment));
+  }
+}
+
+TEST(GeneralForm, ReferenceReadsBackBitIdentical) {
+  const Model reference = load_reference();
+  const std::string text = general_form_toml(reference);
+  EXPECT_EQ(text.find("[scheme]"), std::string::npos);
+  EXPECT_NE(text.find("[[body]]"), std::string::npos);
+  const Model back = compile_scenario(text, "general.toml");
+  EXPECT_FALSE(back.scheme.has_value());
+  EXPECT_EQ(back.source_file, "general.toml");
+  EXPECT_TRUE(back.warnings.empty());
+  expect_same_model(reference, back);
+}
+
+TEST(GeneralForm, WritingIsAFixedPoint) {
+  // written once more, the model read back gives the same text (up to the sign of zero
+  // direction components, which TOML integers cannot keep)
+  const std::string once = general_form_toml(load_reference());
+  const std::string twice = general_form_toml(compile_scenario(once, "general.toml"));
+  auto without_negative_zero = [](std::string s) {
+    for (size_t p; (p = s.find("-0,")) != std::string::npos || (p = s.find("-0]")) != std::string::npos;) s.erase(p, 1);
+    return s;
+  };
+  EXPECT_EQ(without_negative_zero(once), without_negative_zero(twice));
+}
+
+TEST(GeneralForm, ShapesForcesAndRotaryAxesReadBack) {
+  const std::string text = R"(
+name = "round trip"
+friction = 0.02
+[[axis]]
+name = "Z"
+direction = [0, 0, 1]
+range = ["-1 m", "0.3 m"]
+v_max = "1.1 m/s"
+a_max = "3.3 m/s^2"
+d_max = "7 m/s^2"
+[axis.drive]
+count = 3
+at = ["0.1 m", "0.2 m", "0 m"]
+[[axis.roller]]
+name = "P"
+at = ["0.3 m", "0 m", "0 m"]
+radial = [-1, 0, 0]
+bilateral = true
+[[axis.roller]]
+name = "Q"
+at = ["0 m", "0.3 m", "0 m"]
+radial = [0, 1, 0]
+axial = [0, 0, 1]
+bilateral = true
+[[axis.roller]]
+name = "R"
+at = ["0 m", "-0.3 m", "0.1 m"]
+radial = [1, 1, 0]
+axial = [0, 0, 1]
+bilateral = true
+[[axis.roller]]
+name = "S"
+at = ["0.3 m", "0 m", "0.2 m"]
+radial = [0, 1, 0]
+bilateral = true
+[[axis]]
+name = "B"
+kind = "rotary"
+direction = [1, 0, 0]
+origin = ["0 m", "0 m", "-0.7 m"]
+range = ["-1 rad", "1 rad"]
+v_max = "3 rad/s"
+t_acc = "0.7 s"
+[[body]]
+name = "box"
+axis = "Z"
+mass = "12.3 kg"
+com = ["0.1 m", "0.2 m", "0.3 m"]
+shape = { box = { size = ["0.1 m", "0.2 m", "0.3 m"] } }
+[[body]]
+name = "tube"
+axis = "B"
+mass = "3.1 kg"
+com = ["0 m", "0 m", "-0.8 m"]
+shape = { ring = { outer_radius = "0.05 m", inner_radius = "0.04 m", length = "0.3 m" } }
+payload = true
+[[body]]
+name = "lump"
+axis = "B"
+mass = "0.7 kg"
+com = ["0 m", "0.01 m", "-0.9 m"]
+inertia = ["0.001 kg*m^2", "0.002 kg*m^2", "0.003 kg*m^2"]
+[[force]]
+body = "lump"
+at = ["0 m", "0 m", "-1 m"]
+force = ["1 N", "2 N", "-300 N"]
+moment = ["0 N*m", "0.5 N*m", "0 N*m"]
+)";
+  const Model m = compile_scenario(text, "rt.toml");
+  ASSERT_EQ(m.n_axes(), 2);
+  EXPECT_DOUBLE_EQ(m.axes[0].d_max, 7);
+  EXPECT_EQ(m.axes[0].drive.count, 3);
+  EXPECT_DOUBLE_EQ(m.axes[1].a_max, 3 / 0.7);
+  EXPECT_EQ(m.axes[1].centre_name, "B");
+  expect_vec(m.axes[1].centre_at, 0, 0, -0.7, "a rotary centre defaults to its origin");
+  expect_vec(m.axes[0].rollers[2].radial, std::sqrt(0.5), std::sqrt(0.5), 0, "directions are normalised");
+  ASSERT_EQ(m.loads.size(), 1u);
+  EXPECT_EQ(m.loads[0].body, 2);
+  const Model back = compile_scenario(general_form_toml(m), "rt2.toml");
+  expect_same_model(m, back);
+}
+
+// ---- a minimal general-form scenario ----
+
+constexpr const char* kMinimal = R"(# one vertical axis carrying one body
+[[axis]]
+name = "Z"
+direction = [0, 0, 2]
+range = ["0 mm", "500 mm"]
+v_max = "30 m/min"
+t_acc = "0.5 s"
+
+[[body]]
+name = "slide"
+axis = "Z"
+mass = "10 kg"
+com = ["10 mm", "0 mm", "-20 mm"]
+)";
+
+TEST(GeneralForm, MinimalScenario) {
+  const Model m = compile_scenario(kMinimal, "minimal.toml");
+  EXPECT_EQ(m.name, "minimal.toml");  // no name: the file names it
+  EXPECT_EQ(m.source_file, "minimal.toml");
+  EXPECT_DOUBLE_EQ(m.gravity, 9.81);
+  EXPECT_DOUBLE_EQ(m.friction, 0);
+  EXPECT_FALSE(m.scheme.has_value());
+  EXPECT_TRUE(m.warnings.empty());
+  EXPECT_TRUE(m.loads.empty());
+  ASSERT_EQ(m.n_axes(), 1);
+  const Axis& z = m.axes[0];
+  EXPECT_EQ(z.name, "Z");
+  EXPECT_EQ(z.kind, AxisKind::linear);
+  expect_vec(z.direction, 0, 0, 1, "the direction is normalised");
+  EXPECT_DOUBLE_EQ(z.range_min, 0);
+  EXPECT_DOUBLE_EQ(z.range_max, 0.5);
+  EXPECT_DOUBLE_EQ(z.v_max, 0.5);
+  EXPECT_DOUBLE_EQ(z.a_max, 1.0);  // v_max / t_acc
+  EXPECT_DOUBLE_EQ(z.d_max, 1.0);  // defaults to a_max
+  EXPECT_EQ(z.centre_name, "Z");   // defaults to the axis name
+  expect_vec(z.centre_at, 0, 0, 0, "centre_at");
+  EXPECT_TRUE(z.centre_moves);
+  EXPECT_TRUE(z.rollers.empty());
+  EXPECT_EQ(z.drive.count, 1);
+  EXPECT_EQ(z.source.file, "minimal.toml");
+  EXPECT_EQ(z.source.line, 2);  // the [[axis]] header
+  ASSERT_EQ(m.bodies.size(), 1u);
+  const Body& b = m.bodies[0];
+  EXPECT_EQ(b.name, "slide");
+  EXPECT_EQ(b.role, "");
+  EXPECT_EQ(b.axis, 0);
+  EXPECT_DOUBLE_EQ(b.mass, 10);
+  expect_vec(b.com, 0.01, 0, -0.02, "com");
+  EXPECT_TRUE(b.inertia.isZero(0));
+  EXPECT_FALSE(b.shape.has_value());
+  EXPECT_FALSE(b.payload);
+  EXPECT_EQ(b.source.line, 9);
+}
+
+TEST(GeneralForm, ShapeWithDensityGivesTheMass) {
+  const std::string text = std::string(R"(
+[[axis]]
+name = "X"
+direction = [1, 0, 0]
+range = ["0 mm", "1 m"]
+v_max = "1 m/s"
+a_max = "1 m/s^2"
+[[body]]
+name = "bar"
+axis = "X"
+com = ["0 mm", "0 mm", "0 mm"]
+shape = { box = { size = ["1 m", "0.1 m", "0.1 m"], density = "1000 kg/m^3" } }
+)");
+  const Model m = compile_scenario(text, "shape.toml");
+  ASSERT_EQ(m.bodies.size(), 1u);
+  EXPECT_NEAR(m.bodies[0].mass, 10, 1e-9);
+  EXPECT_NEAR(m.bodies[0].inertia(1, 1), 10 * (1 + 0.01) / 12, 1e-9);
+  EXPECT_NEAR(m.bodies[0].inertia(0, 0), 10 * (0.01 + 0.01) / 12, 1e-9);
+}
+
+TEST(GeneralForm, AbsurdValuesWarn) {
+  std::string text = kMinimal;
+  text.replace(text.find("\"10 kg\""), 7, "\"2000 t\"");
+  const Model m = compile_scenario(text, "heavy.toml");
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0],
+            "heavy.toml:12:8: warning: body 1: 'mass': 2e+06 kg is absurd for a gantry body; check the unit");
+}
+
+TEST(CompileScenario, InputErrorCarriesItsPosition) {
+  std::string text = kMinimal;
+  text.replace(text.find("\"10 kg\""), 7, "\"10 kN\"");
+  try {
+    compile_scenario(text, "pos.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.position().file, "pos.toml");
+    EXPECT_EQ(e.position().line, 12);
+    EXPECT_EQ(e.position().column, 8);
+    EXPECT_EQ(e.detail(), "body 1: 'mass': \"10 kN\" is a force, expected a mass, like \"80 kg\"");
+    EXPECT_EQ(std::string(e.what()), "pos.toml:12:8: error: " + e.detail());
+  }
+}
+
+TEST(CompileScenario, EmptyTextHasNoAxis) {
+  EXPECT_EQ(compile_error("", "empty.toml"),
+            "empty.toml:1:1: error: scenario: 'axis': missing, expected at least one [[axis]] table");
+}
+
+// ---- every file of tests/data/invalid ----
+
+struct InvalidCase {
+  std::string name;  // basename
+  fs::path path;
+};
+
+std::vector<InvalidCase> invalid_cases() {
+  std::vector<InvalidCase> out;
+  if (fs::is_directory(kInvalidDir))
+    for (const auto& entry : fs::directory_iterator(kInvalidDir))
+      if (entry.is_regular_file() && entry.path().extension() == ".toml")
+        out.push_back({entry.path().filename().string(), entry.path()});
+  std::sort(out.begin(), out.end(), [](const InvalidCase& a, const InvalidCase& b) { return a.name < b.name; });
+  return out;
+}
+
+TEST(InvalidFiles, AtLeastTwentyCases) { EXPECT_GE(invalid_cases().size(), 20u); }
+
+class InvalidFile : public ::testing::TestWithParam<InvalidCase> {};
+
+TEST_P(InvalidFile, ReportsTheExpectedError) {
+  const InvalidCase& c = GetParam();
+  const std::string text = read_text(c.path);
+  const std::string prefix = "# expect: ";
+  ASSERT_EQ(text.compare(0, prefix.size(), prefix), 0) << c.name << " does not start with '" << prefix << "'";
+  const size_t eol = text.find('\n');
+  ASSERT_NE(eol, std::string::npos);
+  std::string expected = text.substr(prefix.size(), eol - prefix.size());
+  if (!expected.empty() && expected.back() == '\r') expected.pop_back();
+  ASSERT_FALSE(expected.empty());
+  try {
+    compile_scenario(text, c.name);
+    ADD_FAILURE() << c.name << " compiled without an error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), expected) << c.name;
+    // every message is compiler-style and names the file
+    EXPECT_EQ(std::string(e.what()).rfind(c.name, 0), 0u);
+    EXPECT_EQ(e.position().file, c.name);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, InvalidFile, ::testing::ValuesIn(invalid_cases()),
+                         [](const ::testing::TestParamInfo<InvalidCase>& info) {
+                           std::string n = info.param.name.substr(0, info.param.name.size() - 5);
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+// ---- load_scenario_file ----
+
+std::string load_error(const std::string& path) {
+  try {
+    load_scenario_file(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LoadScenarioFile, ReadsAFile) {
+  TempDir dir;
+  const fs::path p = dir.write("ok.toml", kMinimal);
+  const Model m = load_scenario_file(p.string());
+  EXPECT_EQ(m.source_file, p.string());
+  EXPECT_EQ(m.name, p.string());
+  ASSERT_EQ(m.n_axes(), 1);
+  EXPECT_EQ(m.axes[0].source.file, p.string());
+}
+
+TEST(LoadScenarioFile, MissingFile) {
+  TempDir dir;
+  const std::string p = (dir.path() / "nowhere.toml").string();
+  EXPECT_EQ(load_error(p), p + ": error: cannot open the file, expected a readable scenario file");
+}
+
+TEST(LoadScenarioFile, EmptyFile) {
+  TempDir dir;
+  const std::string p = dir.write("empty.toml", "").string();
+  EXPECT_EQ(load_error(p), p + ":1:1: error: the file is empty, expected a scenario");
+  const std::string q = dir.write("blank.toml", " \n\t\r\n\n").string();
+  EXPECT_EQ(load_error(q), q + ":1:1: error: the file is empty, expected a scenario");
+}
+
+TEST(LoadScenarioFile, BinaryFile) {
+  TempDir dir;
+  const std::string p = dir.write("binary.toml", std::string("name = \"x\"\n\0\x01\x02\xff", 15)).string();
+  EXPECT_EQ(load_error(p), p + ":1:1: error: binary data, expected a UTF-8 text file");
+}
+
+TEST(LoadScenarioFile, InvalidUtf8IsASyntaxError) {
+  TempDir dir;
+  const std::string p = dir.write("latin1.toml", "name = \"\xe9t\xe9\"\n").string();
+  EXPECT_EQ(load_error(p), p + ":1:8: error: TOML syntax: Encountered invalid utf-8 sequence, expected valid TOML");
+}
+
+TEST(LoadScenarioFile, TooLarge) {
+  TempDir dir;
+  std::string big = kMinimal;
+  big += std::string(kMaxScenarioBytes, '#');
+  const std::string p = dir.write("big.toml", big).string();
+  EXPECT_EQ(load_error(p), p + ": error: " + std::to_string(big.size()) + " bytes, expected a scenario of at most " +
+                               std::to_string(kMaxScenarioBytes) + " bytes");
+}
+
+TEST(LoadScenarioFile, ErrorsNameThePath) {
+  TempDir dir;
+  std::string text = kMinimal;
+  text.replace(text.find("\"10 kg\""), 7, "\"12 m\"");
+  const std::string p = dir.write("bad.toml", text).string();
+  EXPECT_EQ(load_error(p), p + ":12:8: error: body 1: 'mass': \"12 m\" is a length, expected a mass, like \"80 kg\"");
+}
+
+}  // namespace
+}  // namespace gantry
