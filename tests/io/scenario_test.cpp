@@ -532,6 +532,8 @@ struct InvalidCase {
   fs::path path;
 };
 
+void PrintTo(const InvalidCase& c, std::ostream* os) { *os << c.name; }
+
 std::vector<InvalidCase> invalid_cases() {
   std::vector<InvalidCase> out;
   if (fs::is_directory(kInvalidDir))
