@@ -49,34 +49,24 @@ PaperSetup paper_setup(const Model& model, const State& state) {
   // the paper's six bodies by role; the flange belongs to the orientation system (m3)
   static const char* roles[6] = {"object", "effector", "orientation", "vertical", "carriage", "beam"};
   RoleGroup group[6];
-  for (const Body& b : model.bodies) {
+  Data data(model);
+  compute_kinematics(model, state, data);  // mass centres at the state
+  for (size_t i = 0; i < model.bodies.size(); ++i) {
+    const Body& b = model.bodies[i];
     int k = -1;
     for (int r = 0; r < 6; ++r)
       if (b.role == roles[r] || (r == 2 && b.role == "flange")) k = r;
     if (k < 0) {
-      if (!b.role.empty() || b.mass > 0)
-        out.notes.push_back(fmt::format("body '{}' has no paper role and is left out of the paper method", b.name));
+      out.notes.push_back(fmt::format("body '{}' has no paper role and is left out of the paper method", b.name));
       continue;
     }
     if (b.payload && !state.payload) continue;
     group[k].mass += b.mass;
-    group[k].moment += b.mass * b.com;  // replaced by the pose below
+    group[k].moment += b.mass * data.com_W[i];
+    if (b.role != "flange") group[k].axis = b.axis;
   }
   for (int r = 0; r < 6; ++r)
     if (group[r].mass <= 0) fail(model, fmt::format("needs a body with role '{}'", roles[r]));
-
-  // positions at the state
-  Data data(model);
-  compute_kinematics(model, state, data);
-  for (RoleGroup& g : group) g.moment.setZero();
-  for (size_t i = 0; i < model.bodies.size(); ++i) {
-    const Body& b = model.bodies[i];
-    for (int r = 0; r < 6; ++r)
-      if ((b.role == roles[r] || (r == 2 && b.role == "flange")) && !(b.payload && !state.payload)) {
-        group[r].moment += b.mass * data.com_W[i];
-        if (b.role != "flange") group[r].axis = b.axis;
-      }
-  }
   out.axis_Z = group[3].axis;
   out.axis_Y = group[4].axis;
   out.axis_X = group[5].axis;
