@@ -34,6 +34,7 @@ add_library(gantry_loads
   src/model/model.cpp
   src/model/shape.cpp
   src/model/finalize.cpp
+  src/model/roller_system.cpp
   src/io/units.cpp
   src/io/toml_reader.cpp
   src/io/scenario.cpp
@@ -48,8 +49,11 @@ add_library(gantry_loads
   src/loads/evaluate.cpp
   src/loads/paper_method.cpp
   src/loads/paper_input.cpp
+  src/loads/envelope.cpp
   src/cli/cli_state.cpp
   src/cli/output.cpp
+  src/cli/envelope_output.cpp
+  src/motion/profile.cpp
   ${FP4_CPP})
 add_library(gantry::loads ALIAS gantry_loads)
 target_include_directories(gantry_loads PUBLIC

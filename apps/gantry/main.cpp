@@ -76,6 +76,22 @@ int run_loads(const LoadsOptions& o) {
   return 0;
 }
 
+struct EnvelopeCliOptions {
+  std::string file, output, format = "table";
+  double tolerance = 1e-6;
+};
+
+int run_envelope(const EnvelopeCliOptions& o) {
+  const gantry::Model model = load(o.file);
+  gantry::EnvelopeOptions eo;
+  eo.tolerance = o.tolerance;
+  const gantry::Envelope env = gantry::compute_envelope(model, eo);
+  emit(gantry::format_envelope(model, env, format_of(o.format)), o.output);
+  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : env.warnings) std::cerr << "warning: " << w << "\n";
+  return 0;
+}
+
 int run_example(bool general, const std::string& output) {
   if (general)
     emit(gantry::general_form_toml(gantry::load_reference()), output);
@@ -106,6 +122,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"on", "off"}));
   loads->add_option("-o,--output", lo.output, "Write to this file instead of standard output");
 
+  EnvelopeCliOptions eo;
+  CLI::App* envelope = app.add_subcommand(
+      "envelope", "Largest and smallest value of every load over the whole configuration space, and where");
+  envelope->add_option("file", eo.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
+  envelope->add_option("--format", eo.format, "table (default), json or csv")
+      ->check(CLI::IsMember({"table", "json", "csv"}));
+  envelope
+      ->add_option("--tolerance", eo.tolerance,
+                   "Relative gap at which the search stops where it is not exact at once (default 1e-6)")
+      ->check(CLI::Range(1e-15, 1e-1));
+  envelope->add_option("-o,--output", eo.output, "Write to this file instead of standard output");
+
   bool general = false;
   std::string example_output;
   CLI::App* example = app.add_subcommand("example", "Print the embedded GUDEL FP 4 reference scenario");
@@ -121,6 +149,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*loads) return run_loads(lo);
+    if (*envelope) return run_envelope(eo);
     if (*example) return run_example(general, example_output);
   } catch (const gantry::InputError& e) {
     std::cerr << e.what() << "\n";

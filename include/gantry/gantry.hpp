@@ -2,12 +2,14 @@
 #pragma once
 
 #include "gantry/cli/cli_state.hpp"
+#include "gantry/cli/envelope_output.hpp"
 #include "gantry/cli/output.hpp"
 #include "gantry/core/error.hpp"
 #include "gantry/core/types.hpp"
 #include "gantry/io/scenario.hpp"
 #include "gantry/io/units.hpp"
 #include "gantry/io/writer.hpp"
+#include "gantry/loads/envelope.hpp"
 #include "gantry/loads/evaluate.hpp"
 #include "gantry/loads/paper_input.hpp"
 #include "gantry/loads/paper_method.hpp"
@@ -15,3 +17,4 @@
 #include "gantry/model/finalize.hpp"
 #include "gantry/model/model.hpp"
 #include "gantry/model/state.hpp"
+#include "gantry/motion/profile.hpp"

@@ -1,15 +1,25 @@
 #include "gantry/loads/kinematics.hpp"
 
-#include <Eigen/Geometry>
+#include <cmath>
 
 namespace gantry {
 namespace {
 
-// exp of the joint screw times q: a translation along d, or a rotation about the line (o, d)
-Pose joint_motion(const Axis& axis, double q) {
-  if (axis.kind == AxisKind::linear) return {Matrix3::Identity(), axis.direction * q};
-  const Matrix3 R = Eigen::AngleAxisd(q, axis.direction).toRotationMatrix();
-  return {R, axis.origin - R * axis.origin};
+// exp of the joint screw times q applied to the pose so far: a translation along d, or a rotation
+// about the line (o, d) (Rodrigues' formula). The translation needs no matrix product, which is
+// most of a gantry's joints.
+void apply_joint_motion(const Axis& axis, double q, Pose& pose) {
+  if (axis.kind == AxisKind::linear) {
+    pose.p += pose.R * (axis.direction * q);
+    return;
+  }
+  const Vector3& u = axis.direction;
+  const double c = std::cos(q), s = std::sin(q), t = 1 - c;
+  Matrix3 R;
+  R << t * u.x() * u.x() + c, t * u.x() * u.y() - s * u.z(), t * u.x() * u.z() + s * u.y(),  //
+      t * u.x() * u.y() + s * u.z(), t * u.y() * u.y() + c, t * u.y() * u.z() - s * u.x(),   //
+      t * u.x() * u.z() - s * u.y(), t * u.y() * u.z() + s * u.x(), t * u.z() * u.z() + c;
+  pose = compose(pose, Pose{R, axis.origin - R * axis.origin});
 }
 
 }  // namespace
@@ -39,7 +49,7 @@ void compute_kinematics(const Model& model, const State& state, Data& data) {
     a0 += s_v * qdd + omega.cross(s_v * qd) + v0.cross(s_w * qd);
     omega += s_w * qd;
     v0 += s_v * qd;
-    pose = compose(pose, joint_motion(axis, state.q[k]));
+    apply_joint_motion(axis, state.q[k], pose);
     data.link_pose_W[k] = pose;
     data.omega_W[k] = omega;
     data.alpha_W[k] = alpha;

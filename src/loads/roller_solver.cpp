@@ -78,6 +78,28 @@ RollerVector nonnegative_least_squares(const RollerSystem& s, const Vector6& b, 
   return x;
 }
 
+RollerSolution& finish(const RollerSystem& s, const Vector6& b, RollerSolution& out) {
+  out.unbalanced = (s.A * out.x - b).norm();
+  out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;
+  return out;
+}
+
+// The reactions of one piece at b, when its inequalities hold there (and the load balances).
+// Only a piece that spans what A spans has its multipliers checked, so only such a piece proves
+// optimality; a narrower one can balance b without being the minimum-norm solution.
+bool piece_solution(const RollerSystem& s, const RollerPiece& pc, const Vector6& b, double tol, RollerVector& x) {
+  if (!pc.spans) return false;
+  for (size_t g = 0; g < pc.ineq.size(); ++g)
+    if (pc.ineq[g].dot(b) < -tol * pc.ineq_norm[g]) return false;
+  const RollerVector xf = pc.P * b;
+  x = RollerVector::Zero(s.A.cols());
+  for (size_t c = 0; c < pc.cols.size(); ++c) {
+    const double v = xf[static_cast<Eigen::Index>(c)];
+    x[pc.cols[c]] = s.unilateral[pc.cols[c]] ? std::max(v, 0.0) : v;
+  }
+  return (s.A * x - b).norm() <= 1e-9 * b.norm() + 1e-12;
+}
+
 double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
   return b.dot(u) - 0.5 * x.squaredNorm();
 }
@@ -103,9 +125,20 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
     if (s.unilateral[i] && out.x[i] < -tol) admissible = false;
   if (admissible) {
     out.x = project(s, out.x);
-    out.unbalanced = (s.A * out.x - b).norm();
-    out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;
-    return out;
+    return finish(s, b, out);
+  }
+
+  // the piece that the bilateral solution's signs point at, then any piece whose inequalities hold
+  if (!s.pieces.empty()) {
+    const RollerVector x0 = out.x;
+    long mask = 0;
+    for (int i = 0, f = 0; i < n; ++i)
+      if (s.unilateral[i]) mask |= static_cast<long>(x0[i] >= 0) << f++;
+    const int guess = s.piece_of_mask[static_cast<size_t>(mask)];
+    const double ptol = 1e-12 * b.norm();
+    if (guess >= 0 && piece_solution(s, s.pieces[guess], b, ptol, out.x)) return finish(s, b, out);
+    for (size_t pi = 0; pi < s.pieces.size(); ++pi)
+      if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) return finish(s, b, out);
   }
 
   // is any admissible x in equilibrium? (if not, the member tips: report the best it can do)

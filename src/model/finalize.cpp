@@ -71,6 +71,7 @@ void build_roller_system(Axis& axis) {
   if (n > 0) {
     const Eigen::CompleteOrthogonalDecomposition<RollerMatrix> cod(s.A);
     s.A_pinv = cod.pseudoInverse();
+    build_roller_pieces(s);
   } else {
     s.A_pinv.resize(0, 6);
   }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
@@ -492,6 +493,99 @@ TEST_F(CliTest, Help) {
   EXPECT_EQ(top.code, 0);
   EXPECT_NE(top.out.find("loads"), std::string::npos);
   EXPECT_NE(top.out.find("example"), std::string::npos);
+}
+
+// ---- gantry envelope ----
+
+// `gantry loads` options for a CONF object of the envelope's JSON, in SI units
+std::string loads_args_of(const json& conf, const std::set<std::string>& rotary) {
+  std::string at, accel, vel;
+  for (auto it = conf["at"].begin(); it != conf["at"].end(); ++it) {
+    const std::string& axis = it.key();
+    const bool rot = rotary.count(axis) > 0;
+    const auto num = [](const json& v) {
+      std::ostringstream ss;
+      ss.precision(17);
+      ss << v.get<double>();
+      return ss.str();
+    };
+    at += (at.empty() ? "" : ",") + axis + "=" + num(it.value()) + (rot ? "rad" : "m");
+    accel += (accel.empty() ? "" : ",") + axis + "=" + num(conf["accel"][axis]) + (rot ? "rad/s^2" : "m/s^2");
+    vel += (vel.empty() ? "" : ",") + axis + "=" + num(conf["vel"][axis]) + (rot ? "rad/s" : "m/s");
+  }
+  return "--at " + shell_quote(at) + " --accel " + shell_quote(accel) + " --vel " + shell_quote(vel) + " --payload " +
+         (conf["payload"].get<bool>() ? "on" : "off");
+}
+
+double loads_value(const json& j, const std::string& quantity) {
+  std::vector<std::string> parts;
+  std::stringstream ss(quantity);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  if (parts[0] == "centres") return j["centres"][parts[1]][parts[2]][parts[3][0] - 'x'].get<double>();
+  if (parts[0] == "drives") return j["drives"][parts[1]][parts[2]].get<double>();
+  for (const json& r : j["rollers"][parts[1]])
+    if (r["name"] == parts[2]) return r[parts[3]].get<double>();
+  ADD_FAILURE() << "no " << quantity;
+  return 0;
+}
+
+TEST_F(CliTest, EnvelopeJsonHasTheContractKeysAndReproduces) {
+  const json j = run_json("envelope --format json");
+  EXPECT_EQ(j["scenario"], "GUDEL FP 4 reference (assumed data)");
+  ASSERT_TRUE(j["quantities"].is_array());
+  std::map<std::string, json> by_name;
+  for (const json& q : j["quantities"]) {
+    for (const char* key : {"quantity", "max", "min", "max_at", "min_at"}) ASSERT_TRUE(q.contains(key)) << key;
+    for (const char* conf : {"max_at", "min_at"}) {
+      for (const char* key : {"at", "accel", "vel"}) {
+        ASSERT_TRUE(q[conf][key].is_object()) << conf << "." << key;
+        for (const char* axis : {"X", "Y", "Z", "C"}) EXPECT_TRUE(q[conf][key][axis].is_number()) << axis;
+      }
+      EXPECT_TRUE(q[conf]["payload"].is_boolean());
+    }
+    by_name[q["quantity"]] = q;
+  }
+  // 4 centres x 6 components, 4 drives, 12 rollers x (radial, axial)
+  EXPECT_EQ(j["quantities"].size(), 24u + 4u + 24u);
+  const std::set<std::string> rotary{"C"};
+  // every extreme of these, fed back to gantry loads from its CONF, gives the same value
+  for (const char* name : {"centres.X.moment_Nm.z", "rollers.Z.T1.radial_N", "drives.Y.force_N",
+                           "rollers.X.T10.radial_N", "drives.Z.force_N"}) {
+    ASSERT_TRUE(by_name.count(name)) << name;
+    const json& q = by_name[name];
+    for (const char* side : {"max", "min"}) {
+      const json loads = run_json("loads --format json " + loads_args_of(q[std::string(side) + "_at"], rotary));
+      const double v = q[side].get<double>();
+      EXPECT_NEAR(loads_value(loads, name), v, 1e-9 * std::max(1.0, std::abs(v))) << name << " " << side;
+    }
+  }
+  // and through the ready-made command
+  const std::string cmd = by_name["centres.X.moment_Nm.z"]["max_command"];
+  ASSERT_EQ(cmd.rfind("gantry loads ", 0), 0u);
+  const json again = run_json("loads " + cmd.substr(13) + " --format json");
+  EXPECT_NEAR(loads_value(again, "centres.X.moment_Nm.z"), by_name["centres.X.moment_Nm.z"]["max"].get<double>(),
+              1e-9 * 3000);
+  EXPECT_EQ(by_name["rollers.Z.T1.radial_N"]["lift_off"], true);
+  EXPECT_EQ(by_name["rollers.X.T9.radial_N"]["lift_off"], false);
+}
+
+TEST_F(CliTest, EnvelopeTableCsvAndErrors) {
+  const Result t = run("envelope");
+  EXPECT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("centres.X.moment_Nm.z"), std::string::npos);
+  EXPECT_NE(t.out.find("lift-off"), std::string::npos);
+  const Result c = run("envelope --format csv");
+  EXPECT_EQ(c.code, 0);
+  EXPECT_EQ(c.out.rfind("quantity,unit,max,min,max_bound,min_bound,lift_off,max_at,min_at\n", 0), 0u);
+  EXPECT_EQ(std::count(c.out.begin(), c.out.end(), '\n'), 53);
+  write_text(file("slide.toml"), kVerticalSlide);
+  const json j = run_json("envelope --format json " + q("slide.toml"));
+  ASSERT_EQ(j["quantities"].size(), 7u);
+  // slide of 10 kg, t_acc 0.5 s to 0.5 m/s: a = 1 m/s^2
+  EXPECT_NEAR(j["quantities"][6]["max"].get<double>(), 10 * (9.81 + 1), 1e-9);
+  const Result bad = run("envelope " + q("missing.toml") + " -o " + q("out.json"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(file("out.json")));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "gantry/loads/evaluate.hpp"
@@ -203,6 +204,61 @@ TEST(RollerSolver, RandomLayoutsSatisfyEquilibriumAndComplementarity) {
   }
   EXPECT_GT(tested, 200);
   EXPECT_GT(active_set_cases, 50);
+}
+
+// A load that a narrower set of rollers can balance on its own must still get the minimum-norm
+// reactions, which may use the others too: loads built from a few rollers' pushes, on random
+// layouts, against the smallest admissible reactions over every contact set (brute force).
+TEST(RollerSolver, DegenerateLoadsGetTheMinimumNormReactions) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int tested = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Model m;
+    Axis a;
+    a.name = "A";
+    a.direction = Vector3::UnitX();
+    a.v_max = a.a_max = a.d_max = 1;
+    const int n = 6 + trial % 3;
+    for (int i = 0; i < n; ++i) {
+      // directions across the axis only, so that no roller fights the drive
+      Vector3 d(0, U(rng), U(rng));
+      a.rollers.push_back(make_roller("R", {U(rng), U(rng), U(rng)}, d.normalized(), false));
+      a.rollers.back().name = "R" + std::to_string(i);
+    }
+    m.axes.push_back(a);
+    Body b;
+    b.name = "b";
+    b.mass = 1;
+    m.bodies.push_back(b);
+    try {
+      finalize_model(m);
+    } catch (const InputError&) {
+      continue;
+    }
+    const RollerSystem& s = m.axes[0].guide;
+    // a load that two or three rollers balance alone
+    Vector6 bs = Vector6::Zero();
+    for (int k = 0; k < 2 + trial % 2; ++k) bs += (0.5 + 0.5 * std::abs(U(rng))) * s.A.col(rng() % n);
+    Vector6 rhs_b = bs;
+    rhs_b.tail<3>() *= s.length_scale;
+    const RollerSolution sol = solve_roller_reactions(s, rhs_b);
+    ASSERT_TRUE(sol.balanced);
+    double best = std::numeric_limits<double>::infinity();
+    for (int mask = 1; mask < (1 << n); ++mask) {
+      std::vector<int> cols;
+      for (int i = 0; i < n; ++i)
+        if ((mask >> i) & 1) cols.push_back(i);
+      Eigen::MatrixXd Af(6, cols.size());
+      for (size_t c = 0; c < cols.size(); ++c) Af.col(c) = s.A.col(cols[c]);
+      const Eigen::VectorXd x = Af.completeOrthogonalDecomposition().solve(bs);
+      if ((Af * x - bs).norm() > 1e-9 * bs.norm() || x.minCoeff() < -1e-12) continue;
+      best = std::min(best, x.norm());
+    }
+    EXPECT_NEAR(sol.x.norm(), best, 1e-9 * best) << "trial " << trial;
+    ++tested;
+  }
+  EXPECT_GT(tested, 100);
 }
 
 }  // namespace

@@ -13,6 +13,20 @@ using RollerMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRollerUn
 using RollerPinv = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRollerUnknowns, 6>;
 using RollerVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRollerUnknowns, 1>;
 
+// One linear piece of the reactions: the set F of unknowns in contact (the bilateral ones and the
+// loaded cam followers) and x_F = pinv(A_F) b, zero elsewhere. The piece is the solution at b where
+// its inequalities g.b >= 0 hold: its cam followers push (x_F >= 0), the lifted ones would not be
+// pulled (multiplier -a_u.lambda >= 0, lambda = (A_F A_F^T)^+ b, unique where A_F spans what A
+// spans) and, for a piece that spans less, b lies in the span of A_F. Each region is a convex cone.
+struct RollerPiece {
+  std::vector<int> cols;
+  RollerPinv P;                  // |F| x 6, on the scaled right-hand side
+  std::vector<double> row_norm;  // of P's rows
+  std::vector<Vector6> ineq;     // g with g.b >= 0 where the piece holds
+  std::vector<double> ineq_norm;
+  bool spans = false;  // A_F spans what A spans
+};
+
 // Unknowns x (one radial per roller, one axial per roller that has one) and the 6 x n matrix A
 // whose columns are the unit wrenches [n; p x n] at the calculus centre, in the carrier frame, so
 // that equilibrium of the moving element is A x = -(guide load).
@@ -24,6 +38,15 @@ struct RollerSystem {
   std::vector<bool> unilateral;  // unknown must be >= 0 (a cam follower's radial load)
   bool any_unilateral = false;
   double length_scale = 1;  // typical lever of the layout [m], balances forces and moments
+  // every piece of the reactions (empty beyond kMaxPiecewiseFollowers cam followers), and the
+  // piece of each contact mask over the cam followers (bit i: the i-th cam follower in contact)
+  std::vector<RollerPiece> pieces;
+  std::vector<int> piece_of_mask;
 };
+
+constexpr int kMaxPiecewiseFollowers = 12;
+
+// Fills system.pieces and piece_of_mask from A (built once per model by finalize_model).
+void build_roller_pieces(RollerSystem& system);
 
 }  // namespace gantry

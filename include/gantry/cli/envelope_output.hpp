@@ -1,0 +1,17 @@
+// Presentation of a load envelope: a table with units, JSON (SI units, stable keys), CSV.
+#pragma once
+
+#include <string>
+
+#include "gantry/cli/output.hpp"
+#include "gantry/loads/envelope.hpp"
+
+namespace gantry {
+
+// The options of `gantry loads` that reproduce a configuration, e.g.
+// "--at X=0m,Y=-3.2m,Z=0m,C=0rad --accel X=4m/s^2,Y=-4m/s^2,Z=0m/s^2,C=0rad/s^2 --vel C=0rad/s --payload on".
+std::string loads_arguments(const Model& model, const State& state);
+
+std::string format_envelope(const Model& model, const Envelope& envelope, Format format);
+
+}  // namespace gantry

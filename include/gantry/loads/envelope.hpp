@@ -1,0 +1,88 @@
+// The load envelope: the largest and smallest value of every reported load over the whole
+// configuration space, with the configuration that produces each (paper steps 1 and 3: "the most
+// unfavourable loading configuration", searched exactly rather than chosen by hand).
+//
+// Configuration space: every linear axis anywhere in its range, every axis accelerating anywhere
+// between -A and +A (A = max(a_max, d_max): a deceleration is an acceleration against the motion),
+// every rotary axis at any angle in its range and turning at -v_max, 0 or +v_max, the linear axes
+// at rest (their speed does not load a chain whose rotary axes are outboard of its linear ones),
+// payload on or off. The accelerations are searched as an interval, which contains the three
+// cases "+max, -max, none"; for every load but the rollers' the extremes fall on the ends anyway.
+//
+// Why the search is exact (docs/theory.md, "Load envelope"):
+//  - centre forces and moments, drive forces and the guide loads are multi-affine in the linear
+//    positions and the accelerations (affine in each for the others fixed), so their extremes over
+//    the box are at its vertices;
+//  - a rotary angle enters through sin and cos: at a fixed vertex each of those loads is a
+//    trigonometric polynomial of known degree in the angle, recovered exactly from 2K+1 samples and
+//    maximised by branch and bound with a bound on its variation;
+//  - roller reactions are a continuous piecewise-linear function of the guide load (one linear
+//    piece per set of lifted rollers, each piece's region convex). Where all the vertices of a box
+//    lie in one piece, the extremes are at the vertices; elsewhere the box is split, and discarded
+//    once a Lipschitz bound shows it cannot beat the best value found.
+// Every reported extreme is attained by its configuration (gantry loads reproduces it); `bound` is
+// a proven limit on the true extreme, equal to the value when the search closed the gap.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gantry/loads/data.hpp"
+#include "gantry/model/state.hpp"
+
+namespace gantry {
+
+enum class QuantityKind { centre_force, centre_moment, drive, roller_radial, roller_axial };
+
+struct Extreme {
+  double value = 0;  // attained at `at` [N or N*m]
+  double bound = 0;  // the true extreme is at most this (a maximum) or at least this (a minimum)
+  State at;
+};
+
+struct QuantityEnvelope {
+  std::string name;  // "centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N", ...
+  std::string unit;  // "N" or "N*m"
+  QuantityKind kind = QuantityKind::centre_force;
+  int axis = 0;
+  int index = 0;  // the component (0, 1, 2 for x, y, z) or the roller
+  Extreme max, min;
+  bool lift_off = false;  // a cam follower whose minimum reaches zero: it lifts off somewhere
+};
+
+struct EnvelopeOptions {
+  double tolerance = 1e-6;  // relative to the quantity's scale: where the vertices do not settle a
+                            // quantity at once (angles, lift-off), the search stops when the bound
+                            // is this close to the attained value
+  long max_boxes = 20000;   // per quantity (per roller axis) and discrete case; beyond it the
+                            // remaining gap is reported in `bound`
+};
+
+struct Envelope {
+  std::vector<QuantityEnvelope> quantities;
+  std::vector<std::string> warnings;  // rollers that cannot balance the load (the member tips)
+  long evaluations = 0;               // calls of the load chain
+  long boxes = 0;                     // branch-and-bound boxes examined
+};
+
+// The exact envelope. Throws InputError for a chain it cannot search exactly (a linear axis
+// outboard of a rotary one).
+Envelope compute_envelope(const Model& model, const EnvelopeOptions& options = {});
+
+// The reported quantities of a model, in the order compute_envelope lists them, with max and min
+// unset.
+std::vector<QuantityEnvelope> envelope_quantities(const Model& model);
+
+// The value of quantity q in an evaluated Data.
+double quantity_value(const QuantityEnvelope& q, const Data& data);
+
+// Brute force: every quantity over a grid (`positions` points across each linear range, `angles`
+// across each rotary range, accelerations -A, 0, +A, rotary speeds -v_max, 0, +v_max, payload on
+// and off), by full evaluations. The reference the exact search is tested against; bound = value.
+struct SweepOptions {
+  int positions = 5;
+  int angles = 12;
+};
+Envelope sweep_envelope(const Model& model, const SweepOptions& options = {});
+
+}  // namespace gantry

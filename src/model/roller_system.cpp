@@ -1,0 +1,70 @@
+#include "gantry/model/roller_system.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+
+namespace gantry {
+
+void build_roller_pieces(RollerSystem& sys) {
+  sys.pieces.clear();
+  sys.piece_of_mask.clear();
+  const int n = static_cast<int>(sys.A.cols());
+  std::vector<int> uni;
+  for (int i = 0; i < n; ++i)
+    if (sys.unilateral[i]) uni.push_back(i);
+  if (n == 0 || uni.size() > static_cast<size_t>(kMaxPiecewiseFollowers)) return;
+  const Eigen::MatrixXd A = sys.A;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> full(A, Eigen::ComputeFullU);
+  const double eps = 1e-10 * full.singularValues()[0];
+  int rank_A = 0;
+  for (Eigen::Index i = 0; i < full.singularValues().size(); ++i) rank_A += full.singularValues()[i] > eps;
+  const Eigen::MatrixXd UA = full.matrixU().leftCols(rank_A);  // orthonormal basis of span(A)
+  sys.piece_of_mask.assign(size_t{1} << uni.size(), -1);
+  for (long mask = 0; mask < (1L << uni.size()); ++mask) {
+    RollerPiece pc;
+    for (int i = 0, f = 0; i < n; ++i) {
+      if (!sys.unilateral[i]) {
+        pc.cols.push_back(i);
+      } else {
+        if ((mask >> f) & 1) pc.cols.push_back(i);
+        ++f;
+      }
+    }
+    if (pc.cols.empty()) continue;
+    Eigen::MatrixXd AF(6, static_cast<Eigen::Index>(pc.cols.size()));
+    for (size_t c = 0; c < pc.cols.size(); ++c) AF.col(static_cast<Eigen::Index>(c)) = A.col(pc.cols[c]);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(AF, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    int rank = 0;
+    for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) rank += svd.singularValues()[i] > eps;
+    Eigen::MatrixXd Sinv = Eigen::MatrixXd::Zero(AF.cols(), 6), Ginv = Eigen::MatrixXd::Zero(6, 6);
+    for (int i = 0; i < rank; ++i) {
+      const double sv = svd.singularValues()[i];
+      Sinv(i, i) = 1 / sv;
+      Ginv += svd.matrixU().col(i) * svd.matrixU().col(i).transpose() / (sv * sv);
+    }
+    pc.P = svd.matrixV() * Sinv * svd.matrixU().transpose();
+    for (Eigen::Index r = 0; r < pc.P.rows(); ++r) pc.row_norm.push_back(pc.P.row(r).norm());
+    pc.spans = rank == rank_A;
+    for (size_t c = 0; c < pc.cols.size(); ++c)
+      if (sys.unilateral[pc.cols[c]]) pc.ineq.push_back(pc.P.row(static_cast<Eigen::Index>(c)).transpose());
+    if (pc.spans) {
+      for (const int u : uni)
+        if (std::find(pc.cols.begin(), pc.cols.end(), u) == pc.cols.end()) pc.ineq.push_back(-(Ginv * A.col(u)));
+    } else {
+      // b must lie in span(A_F): every direction of span(A) orthogonal to it reads zero
+      const Eigen::MatrixXd UF = svd.matrixU().leftCols(rank);
+      const Eigen::MatrixXd rest = UA - UF * (UF.transpose() * UA);
+      const Eigen::JacobiSVD<Eigen::MatrixXd> rs(rest, Eigen::ComputeThinU);
+      for (Eigen::Index i = 0; i < rs.singularValues().size(); ++i)
+        if (rs.singularValues()[i] > 1e-8) {
+          pc.ineq.push_back(rs.matrixU().col(i));
+          pc.ineq.push_back(-rs.matrixU().col(i));
+        }
+    }
+    for (const Vector6& g : pc.ineq) pc.ineq_norm.push_back(g.norm());
+    sys.piece_of_mask[static_cast<size_t>(mask)] = static_cast<int>(sys.pieces.size());
+    sys.pieces.push_back(std::move(pc));
+  }
+}
+
+}  // namespace gantry

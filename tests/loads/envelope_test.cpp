@@ -1,0 +1,335 @@
+// The exact envelope against a dense brute-force sweep (no sampled configuration may exceed a
+// reported bound, every reported extreme is attained by its configuration), and against extremes
+// known by hand.
+#include "gantry/loads/envelope.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "gantry/io/scenario.hpp"
+#include "gantry/loads/evaluate.hpp"
+#include "gantry/model/finalize.hpp"
+
+namespace gantry {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double scale_of(const QuantityEnvelope& q) { return std::max({std::abs(q.max.value), std::abs(q.min.value), 1.0}); }
+
+// every sampled value inside the proven bounds; every extreme reproduced by a fresh evaluation
+void expect_sound(const Model& model, const Envelope& exact, const Envelope& sweep, double rel) {
+  ASSERT_EQ(exact.quantities.size(), sweep.quantities.size());
+  Data data(model);
+  for (size_t i = 0; i < exact.quantities.size(); ++i) {
+    const QuantityEnvelope& e = exact.quantities[i];
+    const QuantityEnvelope& s = sweep.quantities[i];
+    const double tol = rel * scale_of(e);
+    EXPECT_LE(s.max.value, e.max.bound + tol) << e.name << " max";
+    EXPECT_GE(s.min.value, e.min.bound - tol) << e.name;
+    EXPECT_LE(e.max.value, e.max.bound + tol) << e.name;
+    EXPECT_GE(e.min.value, e.min.bound - tol) << e.name;
+    for (const Extreme* x : {&e.max, &e.min}) {
+      evaluate_loads(model, x->at, data);
+      EXPECT_NEAR(quantity_value(e, data), x->value, 1e-9 * scale_of(e)) << e.name << " not reproduced";
+    }
+  }
+}
+
+TEST(Envelope, Fp4MatchesTheSweepAndIsExact) {
+  const Model model = load_reference();
+  const Envelope exact = compute_envelope(model);
+  SweepOptions so;
+  so.positions = 5;
+  so.angles = 8;
+  const Envelope sweep = sweep_envelope(model, so);
+  expect_sound(model, exact, sweep, 1e-9);
+  for (const QuantityEnvelope& q : exact.quantities) {
+    // the search closed every gap
+    EXPECT_NEAR(q.max.bound, q.max.value, 1e-9 * scale_of(q)) << q.name;
+    EXPECT_NEAR(q.min.bound, q.min.value, 1e-9 * scale_of(q)) << q.name;
+  }
+  // the extremes of the FP 4 lie on vertices, which the sweep's grid contains: equal values
+  for (size_t i = 0; i < exact.quantities.size(); ++i) {
+    EXPECT_NEAR(exact.quantities[i].max.value, sweep.quantities[i].max.value, 1e-9 * scale_of(exact.quantities[i]))
+        << exact.quantities[i].name;
+    EXPECT_NEAR(exact.quantities[i].min.value, sweep.quantities[i].min.value, 1e-9 * scale_of(exact.quantities[i]))
+        << exact.quantities[i].name;
+  }
+  EXPECT_TRUE(exact.warnings.empty());
+}
+
+const QuantityEnvelope& find(const Envelope& e, const std::string& name) {
+  for (const QuantityEnvelope& q : e.quantities)
+    if (q.name == name) return q;
+  throw std::runtime_error("no quantity " + name);
+}
+
+TEST(Envelope, Fp4KnownExtremes) {
+  const Model model = load_reference();
+  const Envelope env = compute_envelope(model);
+  // Z drive: m (g + a) and m (g - a) for the 235 kg on the column (paper 3.3 corrected)
+  const double m_z = 80 + 40 + 25 + 90, g = 9.81, a = 2.5;
+  EXPECT_NEAR(find(env, "drives.Z.force_N").max.value, m_z * (g + a), 1e-9);
+  // the smallest is without the 80 kg object
+  EXPECT_NEAR(find(env, "drives.Z.force_N").min.value, (m_z - 80) * (g - a), 1e-9);
+  EXPECT_FALSE(find(env, "drives.Z.force_N").min.at.payload);
+  // X drive: the whole moving mass at 4 m/s^2, both senses
+  const double m_x = m_z + 150 + 600;
+  EXPECT_NEAR(find(env, "drives.X.force_N").max.value, m_x * 4, 1e-9);
+  EXPECT_NEAR(find(env, "drives.X.force_N").min.value, -m_x * 4, 1e-9);
+  // the yaw moment at O3: 3070 N*m at the paper's case (+,-,+,-) is not the worst (paper notes 3.4)
+  EXPECT_GT(find(env, "centres.X.moment_Nm.z").max.value, 3070);
+  // the opposed cam followers of Y and Z lift off somewhere; X's four always carry
+  EXPECT_TRUE(find(env, "rollers.Z.T1.radial_N").lift_off);
+  EXPECT_TRUE(find(env, "rollers.Y.T7.radial_N").lift_off);
+  EXPECT_FALSE(find(env, "rollers.X.T9.radial_N").lift_off);
+  EXPECT_GT(find(env, "rollers.X.T10.radial_N").min.value, 0);
+}
+
+// One vertical axis carrying one body: the drive peaks at m (g + a) at +a_max, whatever the range.
+TEST(Envelope, SingleVerticalAxisByHand) {
+  Model model;
+  Axis z;
+  z.name = "Z";
+  z.direction = Vector3::UnitZ();
+  z.range_min = -0.5, z.range_max = 1.0;
+  z.v_max = 1, z.a_max = 3, z.d_max = 5;
+  model.axes.push_back(z);
+  Body b;
+  b.name = "slide";
+  b.mass = 20;
+  b.com = {0.1, 0.2, -0.3};
+  b.inertia = Matrix3::Identity() * 0.2;
+  model.bodies.push_back(b);
+  finalize_model(model);
+  const Envelope env = compute_envelope(model);
+  const QuantityEnvelope& drive = find(env, "drives.Z.force_N");
+  // the larger of a_max and d_max bounds the acceleration (braking is an acceleration)
+  EXPECT_NEAR(drive.max.value, 20 * (9.81 + 5), 1e-12);
+  EXPECT_NEAR(drive.min.value, 20 * (9.81 - 5), 1e-12);
+  EXPECT_DOUBLE_EQ(drive.max.at.a[0], 5);
+  // the centre (fixed to the slide) sees the lever of the mass centre only: M_x = -z F_y + y F_z
+  EXPECT_NEAR(find(env, "centres.Z.moment_Nm.x").min.value, 0.2 * -20 * (9.81 + 5), 1e-12);
+}
+
+// A rotary axis with an off-axis mass about a horizontal axis: gravity's moment about the centre
+// peaks at m g r at some angle, which the angle search must find between samples.
+TEST(Envelope, RotaryAngleFoundBetweenSamples) {
+  Model model;
+  Axis r;
+  r.name = "A";
+  r.kind = AxisKind::rotary;
+  r.direction = Vector3::UnitX();
+  r.range_min = -0.3, r.range_max = 2.1;  // a partial range: the max of cos is at the end
+  r.v_max = 0, r.a_max = 0;
+  model.axes.push_back(r);
+  Body b;
+  b.name = "arm";
+  b.mass = 10;
+  b.com = {0, 0.5, 0};
+  b.inertia = Matrix3::Zero();
+  model.bodies.push_back(b);
+  finalize_model(model);
+  const Envelope env = compute_envelope(model);
+  // M_x = y F_z = -m g r cos(theta): largest at theta = 2.1 (end), smallest at theta = 0
+  const QuantityEnvelope& mx = find(env, "centres.A.moment_Nm.x");
+  EXPECT_NEAR(mx.min.value, -10 * 9.81 * 0.5, 1e-7);
+  EXPECT_NEAR(mx.min.at.q[0], 0, 1e-4);
+  EXPECT_NEAR(mx.max.value, -10 * 9.81 * 0.5 * std::cos(2.1), 1e-7);
+  EXPECT_NEAR(mx.max.bound, mx.max.value, 1e-6 * 10 * 9.81 * 0.5);  // the default tolerance
+  // the drive torque about X is the same moment with the opposite sign
+  EXPECT_NEAR(find(env, "drives.A.torque_Nm").max.value, 10 * 9.81 * 0.5, 1e-7);
+}
+
+TEST(Envelope, LinearAxisOutboardOfRotaryIsRefused) {
+  Model model;
+  Axis r;
+  r.name = "R";
+  r.kind = AxisKind::rotary;
+  r.direction = Vector3::UnitZ();
+  r.range_max = 1;
+  model.axes.push_back(r);
+  Axis x;
+  x.name = "X";
+  x.direction = Vector3::UnitX();
+  x.range_max = 1;
+  model.axes.push_back(x);
+  Body b;
+  b.name = "b";
+  b.axis = 1;
+  b.mass = 1;
+  model.bodies.push_back(b);
+  finalize_model(model);
+  EXPECT_THROW(compute_envelope(model), InputError);
+}
+
+// ---- random scenarios -------------------------------------------------------------------------
+
+class Generator {
+ public:
+  explicit Generator(unsigned seed) : rng_(seed) {}
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  Vector3 point(double r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
+
+  // linear axes along X, Y, Z in a random order, then 0 to 2 rotary axes, random bodies, and
+  // cam-follower layouts on the linear axes (two opposed pairs in each of two directions
+  // across the axis, at random points)
+  Model chain(int n_linear, int n_rotary) {
+    for (;;) {
+      try {
+        return try_chain(n_linear, n_rotary);
+      } catch (const InputError&) {
+        // a layout that cannot carry some component: draw again
+      }
+    }
+  }
+
+  Model try_chain(int n_linear, int n_rotary) {
+    Model m;
+    const Vector3 dirs[3] = {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ()};
+    int order[3] = {0, 1, 2};
+    std::shuffle(order, order + 3, rng_);
+    for (int k = 0; k < n_linear; ++k) {
+      Axis a;
+      a.name = "L" + std::to_string(k);
+      a.direction = dirs[order[k]];
+      a.range_min = uniform(-1.0, 0.0), a.range_max = uniform(0.1, 1.5);
+      a.v_max = 1, a.a_max = uniform(0.5, 5), a.d_max = uniform(0.5, 5);
+      a.centre_at = point(1.0);
+      a.centre_moves = integer(0, 1) == 1;
+      const Vector3 d = a.direction;
+      const Vector3 e1 = dirs[(order[k] + 1) % 3], e2 = dirs[(order[k] + 2) % 3];
+      int idx = 0;
+      for (const Vector3& n : {e1, e2})
+        for (const double along : {-1.0, 1.0}) {
+          const Vector3 base = along * uniform(0.1, 0.4) * d;
+          for (const double sense : {1.0, -1.0}) {
+            Roller r;
+            r.name = "T" + std::to_string(idx++);
+            r.p_OR = base - sense * uniform(0.05, 0.2) * n + uniform(-0.2, 0.2) * (n == e1 ? e2 : e1);
+            r.radial = sense * n;
+            a.rollers.push_back(r);
+          }
+        }
+      m.axes.push_back(a);
+    }
+    for (int k = 0; k < n_rotary; ++k) {
+      Axis a;
+      a.name = "R" + std::to_string(k);
+      a.kind = AxisKind::rotary;
+      a.direction = k == 0 ? Vector3::UnitZ() : Vector3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)).normalized();
+      a.origin = point(0.5);
+      a.range_min = -kPi, a.range_max = integer(0, 1) ? kPi : uniform(-2.0, 2.0);
+      if (a.range_max <= a.range_min) a.range_max = a.range_min + 1;
+      a.v_max = uniform(0.5, 4), a.a_max = uniform(1, 20), a.d_max = a.a_max;
+      a.centre_at = a.origin;
+      m.axes.push_back(a);
+    }
+    for (int k = 0; k < m.n_axes(); ++k)
+      for (int i = 0; i < integer(1, 2); ++i) {
+        Body b;
+        b.name = "b" + std::to_string(m.bodies.size());
+        b.axis = k;
+        b.mass = uniform(1, 100);
+        b.com = point(0.8);
+        const double x = uniform(0.05, 0.6), y = uniform(0.05, 0.6), z = uniform(0.05, 0.6);
+        b.inertia = (b.mass / 12 * Vector3(y * y + z * z, x * x + z * z, x * x + y * y)).asDiagonal();
+        b.payload = k == m.n_axes() - 1 && i == 0;
+        m.bodies.push_back(b);
+      }
+    finalize_model(m);
+    return m;
+  }
+
+ private:
+  std::mt19937 rng_;
+};
+
+TEST(Envelope, RandomLinearChainsAgainstTheSweep) {
+  Generator gen(11);
+  for (int t = 0; t < 6; ++t) {
+    const Model model = gen.chain(gen.integer(1, 3), 0);
+    const Envelope exact = compute_envelope(model);
+    SweepOptions so;
+    so.positions = 4;
+    const Envelope sweep = sweep_envelope(model, so);
+    SCOPED_TRACE("chain " + std::to_string(t));
+    expect_sound(model, exact, sweep, 1e-9);
+    // every load here is multi-affine (or convex, the cam followers' pairs) in the box: the
+    // sweep's vertices attain the extremes exactly
+    for (size_t i = 0; i < exact.quantities.size(); ++i)
+      EXPECT_NEAR(exact.quantities[i].max.value, sweep.quantities[i].max.value, 1e-9 * scale_of(exact.quantities[i]))
+          << exact.quantities[i].name;
+  }
+}
+
+TEST(Envelope, RandomChainsWithRotaryAxesAgainstTheSweep) {
+  Generator gen(5);
+  for (int t = 0; t < 4; ++t) {
+    const Model model = gen.chain(1, 1 + t % 2);
+    EnvelopeOptions eo;
+    eo.max_boxes = 2000;  // the rollers' search under an angle closes slowly: keep it short, it stays sound
+    const Envelope exact = compute_envelope(model, eo);
+    SweepOptions so;
+    so.positions = 3;
+    so.angles = t % 2 ? 9 : 36;
+    const Envelope sweep = sweep_envelope(model, so);
+    SCOPED_TRACE("chain " + std::to_string(t));
+    expect_sound(model, exact, sweep, 1e-8);
+    // the multi-affine loads close their gap over the angles to the tolerance
+    for (const QuantityEnvelope& q : exact.quantities)
+      if (q.kind != QuantityKind::roller_radial && q.kind != QuantityKind::roller_axial) {
+        EXPECT_NEAR(q.max.bound, q.max.value, 1e-5 * scale_of(q)) << q.name;
+        EXPECT_NEAR(q.min.bound, q.min.value, 1e-5 * scale_of(q)) << q.name;
+      }
+  }
+}
+
+// The degree bound the angle search relies on (2 in the innermost rotary angle, 3 in the others):
+// a load sampled at 2K+1 angles and interpolated must agree with a direct evaluation anywhere.
+TEST(Envelope, LoadsAreTrigonometricPolynomialsOfTheStatedDegree) {
+  Generator gen(8);
+  for (int t = 0; t < 6; ++t) {
+    const Model model = gen.chain(1, 2);
+    State s = State::rest(model);
+    for (int k = 0; k < model.n_axes(); ++k)
+      s.a[k] = gen.uniform(-3, 3), s.v[k] = model.axes[k].kind == AxisKind::rotary ? gen.uniform(-3, 3) : 0;
+    const int r = model.n_axes() - 1 - (t % 2);  // the inner (K = 2) or the outer (K = 3) rotary axis
+    const int K = r == model.n_axes() - 2 ? 2 : 3;
+    const int N = 2 * K + 1;
+    const std::vector<QuantityEnvelope> qs = envelope_quantities(model);
+    Data data(model);
+    std::vector<std::vector<double>> samples(N);
+    for (int i = 0; i < N; ++i) {
+      s.q[r] = 2 * kPi * i / N;
+      evaluate_loads(model, s, data);
+      for (const QuantityEnvelope& q : qs)
+        if (q.kind != QuantityKind::roller_radial && q.kind != QuantityKind::roller_axial)
+          samples[i].push_back(quantity_value(q, data));
+    }
+    for (const double theta : {0.3, 1.7, 4.4}) {
+      s.q[r] = theta;
+      evaluate_loads(model, s, data);
+      size_t j = 0;
+      for (const QuantityEnvelope& q : qs) {
+        if (q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial) continue;
+        // trigonometric interpolation on N = 2K+1 equispaced nodes (Dirichlet kernel)
+        double f = 0;
+        for (int i = 0; i < N; ++i) {
+          const double x = theta - 2 * kPi * i / N;
+          const double kernel = std::abs(std::sin(x / 2)) < 1e-12 ? 1.0 : std::sin(N * x / 2) / (N * std::sin(x / 2));
+          f += samples[i][j] * kernel;
+        }
+        EXPECT_NEAR(f, quantity_value(q, data), 1e-9 * (1 + std::abs(f))) << q.name << " K=" << K;
+        ++j;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gantry
