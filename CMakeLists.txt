@@ -39,6 +39,7 @@ add_library(gantry_loads
   src/io/toml_reader.cpp
   src/io/scenario.cpp
   src/io/scheme.cpp
+  src/io/cycle.cpp
   src/io/writer.cpp
   src/io/reference.cpp
   src/loads/kinematics.cpp
@@ -53,7 +54,9 @@ add_library(gantry_loads
   src/cli/cli_state.cpp
   src/cli/output.cpp
   src/cli/envelope_output.cpp
+  src/cli/cycle_output.cpp
   src/motion/profile.cpp
+  src/motion/cycle.cpp
   ${FP4_CPP})
 add_library(gantry::loads ALIAS gantry_loads)
 target_include_directories(gantry_loads PUBLIC

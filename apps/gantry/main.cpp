@@ -92,6 +92,39 @@ int run_envelope(const EnvelopeCliOptions& o) {
   return 0;
 }
 
+struct CycleCliOptions {
+  std::string file, output, format = "csv", rate = "1 kHz";
+  bool summary = false;
+};
+
+int run_cycle(const CycleCliOptions& o) {
+  const gantry::Model model = load(o.file);
+  if (!model.cycle)
+    throw gantry::InputError({model.source_file, 0, 0},
+                             "no [cycle] in the scenario, expected a [cycle] table with [[cycle.move]] entries");
+  double rate = 0;
+  try {
+    rate = gantry::parse_quantity_as(o.rate, gantry::dim::frequency);
+  } catch (const std::invalid_argument& e) {
+    throw gantry::InputError({"gantry cycle", 0, 0}, fmt::format("--rate {}: {}", o.rate, e.what()));
+  }
+  if (!(rate > 0) || rate > 1e6)
+    throw gantry::InputError({"gantry cycle", 0, 0}, fmt::format("--rate {}: expected a rate from 0 to 1 MHz", o.rate));
+  const gantry::CyclePlan plan = gantry::plan_cycle(model);
+  const gantry::LoadHistory history = gantry::compute_load_history(model, plan, rate);
+  const std::string summary = gantry::format_cycle_summary(model, plan, history);
+  if (o.summary) {
+    emit(summary, o.output);
+  } else {
+    emit(gantry::format_history(model, plan, history, rate, format_of(o.format)), o.output);
+    // the summary goes where it does not mix with the history
+    (o.output.empty() ? std::cerr : std::cout) << summary;
+  }
+  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : history.warnings) std::cerr << "warning: " << w << "\n";
+  return 0;
+}
+
 int run_example(bool general, const std::string& output) {
   if (general)
     emit(gantry::general_form_toml(gantry::load_reference()), output);
@@ -134,6 +167,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-15, 1e-1));
   envelope->add_option("-o,--output", eo.output, "Write to this file instead of standard output");
 
+  CycleCliOptions co;
+  CLI::App* cycle = app.add_subcommand(
+      "cycle",
+      "Time history of the motion and of every load over the scenario's [cycle], with peak, RMS and cubic mean");
+  cycle->add_option("file", co.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
+  cycle->add_option("--rate", co.rate, "Sampling rate, e.g. 1kHz (default) or \"500 Hz\"");
+  cycle->add_option("--format", co.format, "csv (default) or json, for the history")
+      ->check(CLI::IsMember({"csv", "json"}));
+  cycle->add_flag("--summary", co.summary, "Print only the summary table (no history)");
+  cycle->add_option("-o,--output", co.output,
+                    "Write the history (or the summary) to this file; the summary then goes to standard output");
+
   bool general = false;
   std::string example_output;
   CLI::App* example = app.add_subcommand("example", "Print the embedded GUDEL FP 4 reference scenario");
@@ -150,6 +195,7 @@ int main(int argc, char** argv) {
   try {
     if (*loads) return run_loads(lo);
     if (*envelope) return run_envelope(eo);
+    if (*cycle) return run_cycle(co);
     if (*example) return run_example(general, example_output);
   } catch (const gantry::InputError& e) {
     std::cerr << e.what() << "\n";

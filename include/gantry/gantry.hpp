@@ -2,6 +2,7 @@
 #pragma once
 
 #include "gantry/cli/cli_state.hpp"
+#include "gantry/cli/cycle_output.hpp"
 #include "gantry/cli/envelope_output.hpp"
 #include "gantry/cli/output.hpp"
 #include "gantry/core/error.hpp"
@@ -17,4 +18,5 @@
 #include "gantry/model/finalize.hpp"
 #include "gantry/model/model.hpp"
 #include "gantry/model/state.hpp"
+#include "gantry/motion/cycle.hpp"
 #include "gantry/motion/profile.hpp"

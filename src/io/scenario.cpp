@@ -208,6 +208,9 @@ void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
   }
   axis.d_max = t.optional_quantity("d_max", acc).value_or(axis.a_max);
   check_positive(t, "d_max", axis.d_max, rotary ? "20 rad/s^2" : "4 m/s^2");
+  const Dimension jerk{{rotary ? 0 : 1, 0, -3, rotary ? 1 : 0, 0}};
+  axis.jerk = t.optional_quantity("jerk", jerk).value_or(0.0);
+  if (t.has("jerk")) check_positive(t, "jerk", axis.jerk, rotary ? "200 rad/s^3" : "50 m/s^3");
 }
 
 void read_external_loads(TableReader& root, Model& model) {
@@ -299,6 +302,7 @@ Model compile_scenario(std::string_view text, const std::string& file) {
     io::read_general_form(root, model);
   }
   io::read_external_loads(root, model);
+  io::read_cycle(root, model);
   root.finish();
   try {
     finalize_model(model);

@@ -18,6 +18,9 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme, Model& mo
 // [[force]] entries, needing the bodies already in the model
 void read_external_loads(TableReader& root, Model& model);
 
+// [cycle] with its [[cycle.move]] entries, needing the axes already in the model
+void read_cycle(TableReader& root, Model& model);
+
 std::string quoted(const std::string& s);
 
 // a shape table { solid_cylinder = {...} } etc.; returns the shape and, if it has a density, its mass

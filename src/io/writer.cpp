@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
 namespace gantry {
 namespace {
 
@@ -31,6 +33,53 @@ std::string shape_toml(const Shape& s) {
   return "{ point = {} }";
 }
 
+// the per-axis values given (nonzero or present) as an inline table
+template <class Get>
+std::string axis_table(const Model& model, Get get, const char* linear_unit, const char* rotary_unit) {
+  std::string out;
+  for (size_t k = 0; k < model.axes.size(); ++k)
+    if (const std::optional<double> v = get(k))
+      out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", model.axes[k].name,
+                         q(*v, model.axes[k].kind == AxisKind::rotary ? rotary_unit : linear_unit));
+  return "{ " + out + " }";
+}
+
+template <class Line>
+void write_cycle(const Model& model, const Cycle& c, Line& line) {
+  line("");
+  line("[cycle]");
+  line(fmt::format("profile = \"{}\"", c.profile == ProfileKind::s_curve ? "s-curve" : "trapezoid"));
+  line(fmt::format("sync = \"{}\"", c.sync == AxisSync::together ? "together" : "independent"));
+  line(fmt::format("start_payload = {}", c.start_payload));
+  line(fmt::format("start = {}", axis_table(
+                                     model, [&](size_t k) { return std::optional<double>(c.start[k]); }, "m", "rad")));
+  const auto jerk = [&](size_t k) {
+    return c.jerk[k] > 0 && model.axes[k].jerk == 0 ? std::optional<double>(c.jerk[k]) : std::nullopt;
+  };
+  bool any_jerk = false;
+  for (size_t k = 0; k < model.axes.size(); ++k) any_jerk |= jerk(k).has_value();
+  if (any_jerk) line(fmt::format("jerk = {}", axis_table(model, jerk, "m/s^3", "rad/s^3")));
+  for (const CycleMove& m : c.moves) {
+    line("[[cycle.move]]");
+    line(fmt::format("to = {}", axis_table(
+                                    model, [&](size_t k) { return m.to[k]; }, "m", "rad")));
+    if (m.dwell > 0) line(fmt::format("dwell = {}", q(m.dwell, "s")));
+    if (m.payload != PayloadEvent::none)
+      line(fmt::format("payload = \"{}\"", m.payload == PayloadEvent::pick ? "pick" : "place"));
+    const auto limit = [&](const std::vector<double>& v, const char* key, const char* lu, const char* ru) {
+      bool any = false;
+      for (double x : v) any |= x > 0;
+      if (any)
+        line(fmt::format(
+            "{} = {}", key,
+            axis_table(
+                model, [&](size_t k) { return v[k] > 0 ? std::optional<double>(v[k]) : std::nullopt; }, lu, ru)));
+    };
+    limit(m.v_max, "v_max", "m/s", "rad/s");
+    limit(m.a_max, "a_max", "m/s^2", "rad/s^2");
+  }
+}
+
 }  // namespace
 
 std::string general_form_toml(const Model& model) {
@@ -53,6 +102,7 @@ std::string general_form_toml(const Model& model) {
     line(fmt::format("v_max = {}", q(a.v_max, rot ? "rad/s" : "m/s")));
     line(fmt::format("a_max = {}", q(a.a_max, rot ? "rad/s^2" : "m/s^2")));
     if (a.d_max != a.a_max) line(fmt::format("d_max = {}", q(a.d_max, rot ? "rad/s^2" : "m/s^2")));
+    if (a.jerk > 0) line(fmt::format("jerk = {}", q(a.jerk, rot ? "rad/s^3" : "m/s^3")));
     line(fmt::format("centre = \"{}\"", a.centre_name));
     line(fmt::format("centre_at = {}", vec(a.centre_at, "m")));
     line(fmt::format("centre_moves = {}", a.centre_moves));
@@ -95,6 +145,7 @@ std::string general_form_toml(const Model& model) {
     line(fmt::format("force = {}", vec(e.force, "N")));
     line(fmt::format("moment = {}", vec(e.moment, "N*m")));
   }
+  if (model.cycle) write_cycle(model, *model.cycle, line);
   return out;
 }
 

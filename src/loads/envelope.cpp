@@ -390,11 +390,6 @@ void search_affine(const Plan& p, const Series& ser, int cs, int j, double sign,
 
 // ---- rollers: piecewise linear in the guide load -------------------------------------------
 
-Vector6 scaled(Vector6 b, double length) {
-  b.tail<3>() /= length;
-  return b;
-}
-
 Vector6 unscaled(Vector6 b, double length) {
   b.tail<3>() *= length;
   return b;

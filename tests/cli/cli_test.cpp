@@ -588,4 +588,44 @@ TEST_F(CliTest, EnvelopeTableCsvAndErrors) {
   EXPECT_FALSE(fs::exists(file("out.json")));
 }
 
+// ---- gantry cycle ----
+
+TEST_F(CliTest, CycleHistoryAndSummary) {
+  // history to a file, summary to standard output
+  const Result r = run("cycle --rate 100Hz -o " + q("h.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("cycle time 10.9400 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cubic mean"), std::string::npos);
+  const std::string csv = read_text(file("h.csv"));
+  EXPECT_EQ(csv.rfind("t_s,X.position_m,X.velocity_m/s,X.acceleration_m/s^2,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1095);  // header, 0 .. 10.94 s every 10 ms
+  // JSON: columns and summary
+  const json j = run_json("cycle --rate 50Hz --format json");
+  EXPECT_NEAR(j["cycle_time_s"].get<double>(), 10.94, 1e-9);
+  EXPECT_EQ(j["history"]["t_s"].size(), j["samples"].get<size_t>());
+  bool found = false;
+  for (const json& s : j["summary"])
+    if (s["quantity"] == "drives.Z.force_N") {
+      found = true;
+      EXPECT_EQ(s["unit"], "N");
+      EXPECT_NEAR(s["peak"].get<double>(), 235 * (9.81 + 2.5), 1e-9);  // lifting the object
+      EXPECT_GE(s["cubic_mean"].get<double>(), s["rms"].get<double>() - 1e-9);
+    }
+  EXPECT_TRUE(found);
+  const Result sum = run("cycle --summary");
+  EXPECT_EQ(sum.code, 0);
+  EXPECT_NE(sum.out.find("drives.Z.force_N"), std::string::npos);
+}
+
+TEST_F(CliTest, CycleErrors) {
+  write_text(file("slide.toml"), kVerticalSlide);
+  const Result none = run("cycle " + q("slide.toml"));
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("no [cycle] in the scenario"), std::string::npos) << none.err;
+  const Result rate = run("cycle --rate 5m -o " + q("x.csv"));
+  EXPECT_EQ(rate.code, 2);
+  EXPECT_NE(rate.err.find("--rate 5m"), std::string::npos) << rate.err;
+  EXPECT_FALSE(fs::exists(file("x.csv")));
+}
+
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "gantry/core/error.hpp"
 #include "gantry/core/types.hpp"
+#include "gantry/model/cycle.hpp"
 #include "gantry/model/roller_system.hpp"
 #include "gantry/model/shape.hpp"
 
@@ -48,6 +49,7 @@ struct Axis {
   double v_max = 0;                      // [m/s or rad/s]
   double a_max = 0;                      // acceleration limit [m/s^2 or rad/s^2]
   double d_max = 0;                      // deceleration limit (defaults to a_max) [m/s^2 or rad/s^2]
+  double jerk = 0;                       // jerk limit of an s-curve cycle, 0: none given [m/s^3 or rad/s^3]
   std::string centre_name;               // "O1", ...; the axis name when none is given
   Vector3 centre_at = Vector3::Zero();   // calculus centre at the reference pose [m]
   bool centre_moves = true;              // true: centre and rollers fixed to this axis' moving
@@ -100,6 +102,7 @@ struct Model {
   std::vector<Body> bodies;
   std::vector<ExternalLoad> loads;
   std::optional<PaperScheme> scheme;  // present when the file used the [scheme] form
+  std::optional<Cycle> cycle;         // present when the file describes a motion cycle
   std::vector<std::string> warnings;  // questionable but accepted input, with file positions
 
   int n_axes() const { return static_cast<int>(axes.size()); }

@@ -1,0 +1,59 @@
+// A motion cycle planned in time, and the load history along it (paper steps 3 and 5 over a real
+// pick-and-place cycle rather than at one configuration).
+#pragma once
+
+#include <vector>
+
+#include "gantry/loads/envelope.hpp"
+#include "gantry/model/model.hpp"
+#include "gantry/model/state.hpp"
+#include "gantry/motion/profile.hpp"
+
+namespace gantry {
+
+// One move of the cycle and the dwell after it.
+struct CycleStep {
+  double t0 = 0;                   // start of the move [s]
+  double move_time = 0;            // [s]
+  double dwell = 0;                // [s]
+  std::vector<double> from;        // per axis, from the reference pose [m, rad]
+  std::vector<Profile1D> profile;  // per axis
+  bool payload_moving = false;     // the object held during the move
+  bool payload_after = false;      // and during the dwell (after a pick or place)
+};
+
+struct CyclePlan {
+  std::vector<CycleStep> steps;
+  double duration = 0;  // the cycle time [s]
+};
+
+// Plans model.cycle: each move from where the last one ended; with AxisSync::together the axes of
+// a move all take the slowest one's time (plan_with_duration), else each its own optimum.
+// Throws PreconditionError when the model has no cycle.
+CyclePlan plan_cycle(const Model& model);
+
+// Positions, velocities, accelerations and payload at time t (clamped to the cycle). `state` must
+// be sized for the model (State::rest); nothing is allocated.
+void cycle_state_at(const Model& model, const CyclePlan& plan, double t, State& state);
+
+// Statistics of one quantity over the cycle, time-weighted (trapezoidal rule on the samples): the
+// peak |f| and when, the extremes, the mean, the RMS and the cubic mean (1/T int |f|^3 dt)^(1/3),
+// the equivalent load of bearing and roller life (ISO 281's mean load for a variable load).
+struct QuantityStats {
+  double peak = 0, t_peak = 0, min = 0, max = 0, mean = 0, rms = 0, cubic_mean = 0;
+};
+QuantityStats summarize(const std::vector<double>& t, const double* f, long stride = 1);
+
+// The time history: samples every 1/rate from 0 and at the end, each with its state and every
+// quantity of envelope_quantities(model).
+struct LoadHistory {
+  std::vector<QuantityEnvelope> quantities;  // names and units (max, min unused)
+  std::vector<double> t;                     // [s]
+  std::vector<double> q, v, a;               // [sample * n_axes + axis]
+  std::vector<char> payload;                 // per sample
+  std::vector<double> values;                // [sample * quantities.size() + quantity]
+  std::vector<std::string> warnings;         // rollers that tip, once per axis
+};
+LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz);
+
+}  // namespace gantry

@@ -1,0 +1,111 @@
+#include "gantry/cli/cycle_output.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+namespace gantry {
+namespace {
+
+using nlohmann::json;
+
+struct Column {
+  std::string name;
+  std::vector<double> data;
+};
+
+std::vector<Column> columns(const Model& model, const LoadHistory& h) {
+  const size_t n = model.axes.size(), ns = h.t.size(), nq = h.quantities.size();
+  std::vector<Column> cols;
+  cols.push_back({"t_s", h.t});
+  for (size_t k = 0; k < n; ++k) {
+    const bool rot = model.axes[k].kind == AxisKind::rotary;
+    const std::string& a = model.axes[k].name;
+    Column q{fmt::format("{}.position_{}", a, rot ? "rad" : "m"), {}},
+        v{fmt::format("{}.velocity_{}", a, rot ? "rad/s" : "m/s"), {}},
+        acc{fmt::format("{}.acceleration_{}", a, rot ? "rad/s^2" : "m/s^2"), {}};
+    for (size_t i = 0; i < ns; ++i) {
+      q.data.push_back(h.q[i * n + k]);
+      v.data.push_back(h.v[i * n + k]);
+      acc.data.push_back(h.a[i * n + k]);
+    }
+    cols.push_back(q);
+    cols.push_back(v);
+    cols.push_back(acc);
+  }
+  Column p{"payload", {}};
+  for (size_t i = 0; i < ns; ++i) p.data.push_back(h.payload[i] ? 1.0 : 0.0);
+  cols.push_back(p);
+  for (size_t j = 0; j < nq; ++j) {
+    Column c{h.quantities[j].name, {}};
+    for (size_t i = 0; i < ns; ++i) c.data.push_back(h.values[i * nq + j]);
+    cols.push_back(c);
+  }
+  return cols;
+}
+
+json summary_json(const LoadHistory& h) {
+  json out = json::array();
+  const long nq = static_cast<long>(h.quantities.size());
+  for (long j = 0; j < nq; ++j) {
+    const QuantityStats s = summarize(h.t, h.values.data() + j, nq);
+    out.push_back({{"quantity", h.quantities[j].name},
+                   {"unit", h.quantities[j].unit},
+                   {"peak", s.peak},
+                   {"t_peak_s", s.t_peak},
+                   {"min", s.min},
+                   {"max", s.max},
+                   {"mean", s.mean},
+                   {"rms", s.rms},
+                   {"cubic_mean", s.cubic_mean}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string format_history(const Model& model, const CyclePlan& plan, const LoadHistory& h, double rate_Hz,
+                           Format format) {
+  const std::vector<Column> cols = columns(model, h);
+  if (format == Format::json) {
+    json hist = json::object();
+    json names = json::array();
+    for (const Column& c : cols) hist[c.name] = c.data, names.push_back(c.name);
+    return json{{"scenario", model.name}, {"cycle_time_s", plan.duration},
+                {"rate_Hz", rate_Hz},     {"samples", h.t.size()},
+                {"columns", names},       {"summary", summary_json(h)},
+                {"warnings", h.warnings}, {"history", hist}}
+               .dump(1) +
+           "\n";
+  }
+  std::string out;
+  for (size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].name;
+  out += "\n";
+  for (size_t i = 0; i < h.t.size(); ++i) {
+    for (size_t c = 0; c < cols.size(); ++c) {
+      const double v = cols[c].data[i];
+      out += fmt::format("{}{}", c ? "," : "", v == 0 ? 0.0 : v);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string format_cycle_summary(const Model& model, const CyclePlan& plan, const LoadHistory& h) {
+  std::string s = fmt::format("{}: cycle of {} moves, cycle time {:.4f} s, {} samples\n\n", model.name,
+                              plan.steps.size(), plan.duration, h.t.size());
+  s += fmt::format("{:<30}{:>5}{:>12}{:>9}{:>12}{:>12}{:>12}{:>12}\n", "quantity", "unit", "peak", "at [s]", "RMS",
+                   "cubic mean", "min", "max");
+  const long nq = static_cast<long>(h.quantities.size());
+  for (long j = 0; j < nq; ++j) {
+    const QuantityStats st = summarize(h.t, h.values.data() + j, nq);
+    const auto c = [](double v) { return v == 0 ? 0.0 : v; };
+    s += fmt::format("{:<30}{:>5}{:>12.1f}{:>9.3f}{:>12.1f}{:>12.1f}{:>12.1f}{:>12.1f}\n", h.quantities[j].name,
+                     h.quantities[j].unit, st.peak, st.t_peak, c(st.rms), c(st.cubic_mean), c(st.min), c(st.max));
+  }
+  s += "\nRMS and cubic mean are time averages over the cycle; the cubic mean (1/T int |F|^3 dt)^(1/3) is the\n"
+       "equivalent load of bearing and roller life.\n";
+  return s;
+}
+
+}  // namespace gantry

@@ -1,0 +1,160 @@
+// [cycle]: the start pose, the profile, and the moves of a motion cycle.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "scenario_parts.hpp"
+
+namespace gantry::io {
+namespace {
+
+std::string axis_list(const Model& model) {
+  std::string s;
+  for (const Axis& a : model.axes) s += (s.empty() ? "" : ", ") + a.name;
+  return s;
+}
+
+Dimension position_dim(const Axis& a) { return a.kind == AxisKind::rotary ? dim::angle : dim::length; }
+Dimension velocity_dim(const Axis& a) { return a.kind == AxisKind::rotary ? dim::angular_velocity : dim::velocity; }
+Dimension acceleration_dim(const Axis& a) {
+  return a.kind == AxisKind::rotary ? dim::angular_acceleration : dim::acceleration;
+}
+Dimension jerk_dim(const Axis& a) { return a.kind == AxisKind::rotary ? Dimension{{0, 0, -3, 1, 0}} : dim::jerk; }
+
+// { X = "1450 mm", C = "90 deg" }: one quantity per named axis, in that axis' dimension
+template <class DimOf, class Check>
+std::vector<std::optional<double>> per_axis(TableReader& t, const std::string& key, const Model& model, DimOf dim_of,
+                                            Check check) {
+  std::vector<std::optional<double>> out(model.axes.size());
+  const toml::node* n = t.node(key);
+  if (!n) return out;
+  const toml::table* tab = n->as_table();
+  if (!tab)
+    t.fail(key, fmt::format("expected a table of axis values, like {} = {{ {} = ... }}", key, model.axes[0].name));
+  for (const auto& [name, value] : *tab) {
+    const std::string axis_name(name.str());
+    const int k = model.axis_index(axis_name);
+    const std::string sub = key + "." + axis_name;
+    if (k < 0)
+      t.fail_at(value, sub, fmt::format("no axis named '{}', expected one of {}", axis_name, axis_list(model)));
+    const double v = t.quantity_of(value, sub, dim_of(model.axes[k]));
+    check(value, sub, model.axes[k], v);
+    out[k] = v;
+  }
+  return out;
+}
+
+}  // namespace
+
+void read_cycle(TableReader& root, Model& model) {
+  const toml::table* table = root.optional_table("cycle");
+  if (!table) return;
+  TableReader t(*table, root.file(), "cycle");
+  Cycle c;
+  c.source = t.position();
+  const size_t n = model.axes.size();
+
+  const std::string profile = t.optional_string("profile").value_or("trapezoid");
+  if (profile == "trapezoid")
+    c.profile = ProfileKind::trapezoid;
+  else if (profile == "s-curve")
+    c.profile = ProfileKind::s_curve;
+  else
+    t.fail("profile", fmt::format("'{}', expected \"trapezoid\" or \"s-curve\"", profile));
+  const std::string sync = t.optional_string("sync").value_or("together");
+  if (sync == "together")
+    c.sync = AxisSync::together;
+  else if (sync == "independent")
+    c.sync = AxisSync::independent;
+  else
+    t.fail("sync", fmt::format("'{}', expected \"together\" (axes finish together) or \"independent\"", sync));
+  c.start_payload = t.optional_bool("start_payload").value_or(false);
+
+  const auto in_range = [&](TableReader& r) {
+    return [&r](const toml::node& node, const std::string& key, const Axis& a, double v) {
+      if (v < a.range_min - 1e-12 || v > a.range_max + 1e-12)
+        r.fail_at(
+            node, key,
+            fmt::format("outside the axis' range, expected a value from the reference pose within [{:g}, {:g}] {}",
+                        a.range_min * (a.kind == AxisKind::rotary ? 180 / M_PI : 1e3),
+                        a.range_max * (a.kind == AxisKind::rotary ? 180 / M_PI : 1e3),
+                        a.kind == AxisKind::rotary ? "deg" : "mm"));
+    };
+  };
+  const auto positive = [&](TableReader& r) {
+    return [&r](const toml::node& node, const std::string& key, const Axis&, double v) {
+      if (!(v > 0)) r.fail_at(node, key, "must be > 0, expected a positive limit");
+    };
+  };
+
+  const std::vector<std::optional<double>> start = per_axis(t, "start", model, position_dim, in_range(t));
+  c.start.assign(n, 0.0);
+  for (size_t k = 0; k < n; ++k) {
+    const Axis& a = model.axes[k];
+    c.start[k] = start[k].value_or(std::clamp(0.0, a.range_min, a.range_max));
+  }
+
+  // jerk: one value for the linear axes, or a table per axis; an axis' own `jerk` wins
+  c.jerk.assign(n, 0.0);
+  if (const toml::node* j = t.node("jerk")) {
+    if (j->is_table()) {
+      const auto per = per_axis(t, "jerk", model, jerk_dim, positive(t));
+      for (size_t k = 0; k < n; ++k) c.jerk[k] = per[k].value_or(0.0);
+    } else {
+      const double v = t.quantity_of(*j, "jerk", dim::jerk);
+      if (!(v > 0)) t.fail("jerk", "must be > 0, expected a positive jerk like \"50 m/s^3\"");
+      for (size_t k = 0; k < n; ++k)
+        if (model.axes[k].kind == AxisKind::linear) c.jerk[k] = v;
+    }
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (model.axes[k].jerk > 0) c.jerk[k] = model.axes[k].jerk;
+
+  const toml::array* moves = t.optional_array("move");
+  if (!moves || moves->empty()) t.fail("move", "no moves, expected at least one [[cycle.move]] with a 'to' table");
+  for (size_t i = 0; i < moves->size(); ++i) {
+    const toml::table* mt = moves->get(i)->as_table();
+    if (!mt) t.fail_at(*moves->get(i), "move", "expected [[cycle.move]] tables");
+    TableReader r(*mt, root.file(), fmt::format("cycle.move {}", i + 1));
+    CycleMove m;
+    m.source = r.position();
+    m.to = per_axis(r, "to", model, position_dim, in_range(r));
+    m.dwell = r.quantity_or("dwell", dim::time, 0.0);
+    if (m.dwell < 0) r.fail("dwell", "negative, expected a time >= 0 like \"0.3 s\"");
+    const std::string ev = r.optional_string("payload").value_or("");
+    if (ev == "pick")
+      m.payload = PayloadEvent::pick;
+    else if (ev == "place")
+      m.payload = PayloadEvent::place;
+    else if (!ev.empty())
+      r.fail("payload", fmt::format("'{}', expected \"pick\" or \"place\"", ev));
+    const auto lowered = [&](const std::string& key, auto dim_of, double Axis::*limit, const char* lu, const char* ru) {
+      const auto check = [&](const toml::node& node, const std::string& sub, const Axis& a, double v) {
+        if (!(v > 0)) r.fail_at(node, sub, "must be > 0, expected a positive limit");
+        if (v > a.*limit * (1 + 1e-12))
+          r.fail_at(node, sub,
+                    fmt::format("above the axis' own limit, expected at most \"{:g} {}\" (a move may only "
+                                "lower it)",
+                                a.*limit, a.kind == AxisKind::rotary ? ru : lu));
+      };
+      const auto per = per_axis(r, key, model, dim_of, check);
+      std::vector<double> out(n, 0.0);
+      for (size_t k = 0; k < n; ++k) out[k] = per[k].value_or(0.0);
+      return out;
+    };
+    m.v_max = lowered("v_max", velocity_dim, &Axis::v_max, "m/s", "rad/s");
+    m.a_max = lowered("a_max", acceleration_dim, &Axis::a_max, "m/s^2", "rad/s^2");
+    r.finish();
+    c.moves.push_back(m);
+  }
+  if (c.profile == ProfileKind::s_curve)
+    for (size_t k = 0; k < n; ++k)
+      if (!(c.jerk[k] > 0))
+        t.fail("profile", fmt::format("an s-curve needs a jerk limit for axis '{}', expected jerk = \"50 m/s^3\" in "
+                                      "[cycle] or on the axis",
+                                      model.axes[k].name));
+  t.finish();
+  model.cycle = c;
+}
+
+}  // namespace gantry::io

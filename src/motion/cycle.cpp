@@ -1,0 +1,141 @@
+#include "gantry/motion/cycle.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "gantry/loads/evaluate.hpp"
+
+namespace gantry {
+
+CyclePlan plan_cycle(const Model& model) {
+  GANTRY_THROW_UNLESS(model.cycle.has_value(), "the model has no [cycle]");
+  const Cycle& c = *model.cycle;
+  const size_t n = model.axes.size();
+  CyclePlan plan;
+  std::vector<double> at = c.start;
+  bool holding = c.start_payload;
+  double t = 0;
+  for (const CycleMove& m : c.moves) {
+    CycleStep step;
+    step.t0 = t;
+    step.from = at;
+    step.payload_moving = holding;
+    std::vector<double> distance(n, 0.0);
+    std::vector<MotionLimits> limits(n);
+    for (size_t k = 0; k < n; ++k) {
+      const Axis& a = model.axes[k];
+      distance[k] = m.to[k] ? *m.to[k] - at[k] : 0.0;
+      MotionLimits& l = limits[k];
+      l.v_max = m.v_max[k] > 0 ? m.v_max[k] : a.v_max;
+      l.a_max = m.a_max[k] > 0 ? m.a_max[k] : a.a_max;
+      // a move that lowers its acceleration brakes no harder than it accelerates
+      l.d_max = m.a_max[k] > 0 ? std::min(a.d_max, m.a_max[k]) : a.d_max;
+      l.jerk = c.profile == ProfileKind::s_curve ? c.jerk[k] : 0.0;
+    }
+    for (size_t k = 0; k < n; ++k) {
+      step.profile.push_back(plan_time_optimal(distance[k], limits[k]));
+      step.move_time = std::max(step.move_time, step.profile.back().duration());
+    }
+    if (c.sync == AxisSync::together)
+      for (size_t k = 0; k < n; ++k)
+        if (distance[k] != 0) step.profile[k] = plan_with_duration(distance[k], limits[k], step.move_time);
+    if (m.payload == PayloadEvent::pick) holding = true;
+    if (m.payload == PayloadEvent::place) holding = false;
+    step.payload_after = holding;
+    step.dwell = m.dwell;
+    for (size_t k = 0; k < n; ++k) at[k] += distance[k];
+    t += step.move_time + step.dwell;
+    plan.steps.push_back(std::move(step));
+  }
+  plan.duration = t;
+  return plan;
+}
+
+void cycle_state_at(const Model& model, const CyclePlan& plan, double t, State& s) {
+  const size_t n = model.axes.size();
+  t = std::clamp(t, 0.0, plan.duration);
+  // the last step that starts at or before t
+  const auto it = std::upper_bound(plan.steps.begin(), plan.steps.end(), t,
+                                   [](double time, const CycleStep& st) { return time < st.t0; });
+  const CycleStep& st = it == plan.steps.begin() ? plan.steps.front() : *(it - 1);
+  const double local = t - st.t0;
+  const bool moving = local < st.move_time;
+  for (size_t k = 0; k < n; ++k) {
+    const MotionSample m = st.profile[k].sample(local);
+    s.q[k] = st.from[k] + m.p;
+    s.v[k] = m.v;
+    s.a[k] = m.a;
+  }
+  s.payload = moving ? st.payload_moving : st.payload_after;
+}
+
+QuantityStats summarize(const std::vector<double>& t, const double* f, long stride) {
+  QuantityStats s;
+  const size_t n = t.size();
+  if (n == 0) return s;
+  s.min = s.max = f[0];
+  double i1 = 0, i2 = 0, i3 = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double v = f[i * stride];
+    s.min = std::min(s.min, v);
+    s.max = std::max(s.max, v);
+    if (std::abs(v) > s.peak) s.peak = std::abs(v), s.t_peak = t[i];
+    if (i == 0) continue;
+    const double u = f[(i - 1) * stride], dt = t[i] - t[i - 1];
+    i1 += 0.5 * dt * (u + v);
+    i2 += 0.5 * dt * (u * u + v * v);
+    i3 += 0.5 * dt * (std::abs(u * u * u) + std::abs(v * v * v));
+  }
+  const double T = t.back() - t.front();
+  if (T > 0) {
+    s.mean = i1 / T;
+    s.rms = std::sqrt(i2 / T);
+    s.cubic_mean = std::cbrt(i3 / T);
+  } else {
+    s.mean = f[0], s.rms = s.cubic_mean = std::abs(f[0]);
+  }
+  return s;
+}
+
+LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz) {
+  GANTRY_THROW_UNLESS(std::isfinite(rate_Hz) && rate_Hz > 0, "the sampling rate must be positive");
+  LoadHistory h;
+  h.quantities = envelope_quantities(model);
+  const size_t n = model.axes.size(), nq = h.quantities.size();
+  const double dt = 1 / rate_Hz;
+  const auto steps = static_cast<long>(std::floor(plan.duration * rate_Hz * (1 + 1e-15)));
+  GANTRY_THROW_UNLESS(steps < 50'000'000, "too many samples: lower the rate");
+  for (long i = 0; i <= steps; ++i) h.t.push_back(static_cast<double>(i) * dt);
+  if (plan.duration - h.t.back() > 1e-12 * std::max(1.0, plan.duration)) h.t.push_back(plan.duration);
+  const size_t ns = h.t.size();
+  h.q.resize(ns * n);
+  h.v.resize(ns * n);
+  h.a.resize(ns * n);
+  h.payload.resize(ns);
+  h.values.resize(ns * nq);
+  State s = State::rest(model);
+  Data data(model);
+  std::vector<char> tipped(n, 0);
+  for (size_t i = 0; i < ns; ++i) {
+    cycle_state_at(model, plan, h.t[i], s);
+    evaluate_loads(model, s, data);
+    for (size_t k = 0; k < n; ++k) {
+      h.q[i * n + k] = s.q[k], h.v[i * n + k] = s.v[k], h.a[i * n + k] = s.a[k];
+      if (!data.axis[k].balanced) tipped[k] = 1;
+    }
+    h.payload[i] = s.payload;
+    double* row = &h.values[i * nq];
+    for (size_t j = 0; j < nq; ++j) row[j] = quantity_value(h.quantities[j], data);
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (tipped[k])
+      h.warnings.push_back(
+          fmt::format("the rollers of axis '{}' cannot hold the load somewhere in the cycle (the "
+                      "member tips): their loads there are not valid",
+                      model.axes[k].name));
+  return h;
+}
+
+}  // namespace gantry

@@ -1,0 +1,182 @@
+// Cycle planning against closed forms of the trapezoid and the S-curve, the payload timeline,
+// load histories at known states, and the statistics against the closed forms of synthetic
+// histories.
+#include "gantry/motion/cycle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gantry/io/scenario.hpp"
+#include "gantry/loads/evaluate.hpp"
+
+namespace gantry {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// trapezoid rest to rest: D/v + v/(2a) + v/(2d) with a cruise, else the triangle 2 sqrt(D/a) (a = d)
+double trapezoid_time(double D, double v, double a) { return D >= v * v / a ? D / v + v / a : 2 * std::sqrt(D / a); }
+
+TEST(Cycle, Fp4PlanMatchesClosedForms) {
+  const Model model = load_reference();
+  const CyclePlan plan = plan_cycle(model);
+  ASSERT_EQ(plan.steps.size(), 6u);
+  // Z 1.2 m at 1.25 m/s, 2.5 m/s^2
+  const double tz = trapezoid_time(1.2, 1.25, 2.5);
+  EXPECT_NEAR(tz, 1.46, 1e-12);
+  // the traverse: X 3 m at 2 m/s, 4 m/s^2 (2 s) is slower than Y 1.6 m (1.3 s) and C 90 deg
+  // (a triangle, 2 sqrt((pi/2) / (2 pi / 0.3)) = 0.548 s); together, all take X's 2 s
+  const double tx = trapezoid_time(3, 2, 4);
+  EXPECT_NEAR(tx, 2.0, 1e-12);
+  EXPECT_LT(trapezoid_time(1.6, 2, 4), tx);
+  EXPECT_LT(trapezoid_time(kPi / 2, 2 * kPi, 2 * kPi / 0.3), tx);
+  const double expected[6] = {tz, tz, tx, tz, tz, tx};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(plan.steps[i].move_time, expected[i], 1e-9) << i;
+  EXPECT_NEAR(plan.duration, 4 * tz + 2 * tx + 0.3 + 0.3 + 0.5, 1e-9);
+  for (const Profile1D& p : plan.steps[2].profile)
+    if (p.distance() != 0) EXPECT_NEAR(p.duration(), tx, 1e-12);
+
+  // every move ends at its target, at rest; the cycle ends where it started
+  State s = State::rest(model);
+  cycle_state_at(model, plan, plan.steps[2].t0 + plan.steps[2].move_time, s);
+  EXPECT_NEAR(s.q[0], 3.0, 1e-12);
+  EXPECT_NEAR(s.q[1], -1.6, 1e-12);
+  EXPECT_NEAR(s.q[2], 1.2, 1e-12);
+  EXPECT_NEAR(s.q[3], kPi / 2, 1e-12);
+  cycle_state_at(model, plan, plan.duration, s);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(s.v[k], 0, 1e-12);
+  EXPECT_NEAR(s.q[2], 1.2, 1e-12);
+  EXPECT_NEAR(s.q[0], 0, 1e-12);
+}
+
+TEST(Cycle, PayloadTimeline) {
+  const Model model = load_reference();
+  const CyclePlan plan = plan_cycle(model);
+  State s = State::rest(model);
+  const auto held = [&](double t) {
+    cycle_state_at(model, plan, t, s);
+    return s.payload;
+  };
+  const CycleStep* st = plan.steps.data();
+  EXPECT_FALSE(held(0.5 * st[0].move_time));             // down to the object, empty
+  EXPECT_TRUE(held(st[0].move_time + 0.1));              // picked: the dwell holds it
+  EXPECT_TRUE(held(st[2].t0 + 1.0));                     // across the beam
+  EXPECT_TRUE(held(st[3].t0 + 0.5 * st[3].move_time));   // down to place it
+  EXPECT_FALSE(held(st[3].t0 + st[3].move_time + 0.1));  // placed
+  EXPECT_FALSE(held(st[5].t0 + 1.0));
+}
+
+TEST(Cycle, HistoryAtKnownStates) {
+  const Model model = load_reference();
+  const CyclePlan plan = plan_cycle(model);
+  const LoadHistory h = compute_load_history(model, plan, 1000);
+  // samples every millisecond and one at the end
+  EXPECT_NEAR(h.t[1] - h.t[0], 1e-3, 1e-15);
+  EXPECT_NEAR(h.t.back(), plan.duration, 1e-12);
+  EXPECT_EQ(h.t.size(), static_cast<size_t>(std::floor(plan.duration * 1000 + 1e-9)) + 1 +
+                            (std::abs(std::round(plan.duration * 1000) - plan.duration * 1000) > 1e-9 ? 1 : 0));
+  size_t drive_z = 0;
+  while (h.quantities[drive_z].name != "drives.Z.force_N") ++drive_z;
+  const size_t nq = h.quantities.size();
+  // t = 0.1 s: Z accelerating downwards at 2.5 m/s^2 with the gripper empty: (235 - 80) (g - 2.5)
+  const size_t i = 100;
+  EXPECT_NEAR(h.t[i], 0.1, 1e-15);
+  EXPECT_NEAR(h.values[i * nq + drive_z], 155 * (9.81 - 2.5), 1e-9);
+  // during the first dwell, at rest holding the object: 235 g
+  const size_t j = static_cast<size_t>(std::round((plan.steps[0].move_time + 0.15) * 1000));
+  EXPECT_NEAR(h.values[j * nq + drive_z], 235 * 9.81, 1e-9);
+  // braking upwards at the end of move 2 (accelerating down, d_max 2.5), holding: 235 (g - 2.5)
+  const size_t k = static_cast<size_t>(std::round((plan.steps[1].t0 + plan.steps[1].move_time - 0.1) * 1000));
+  EXPECT_NEAR(h.values[k * nq + drive_z], 235 * (9.81 - 2.5), 1e-9);
+  // positions recorded with the state
+  EXPECT_NEAR(h.q[i * model.n_axes() + 2], 1.2 - 0.5 * 2.5 * 0.01, 1e-12);
+}
+
+TEST(Cycle, SCurveAndIndependentAxesFromAFile) {
+  const Model model = compile_scenario(R"(
+name = "two axes"
+[[axis]]
+name = "X"
+direction = [1, 0, 0]
+range = ["0 mm", "2000 mm"]
+v_max = "1 m/s"
+a_max = "2 m/s^2"
+[[axis]]
+name = "Y"
+direction = [0, 1, 0]
+range = ["0 mm", "1000 mm"]
+v_max = "1 m/s"
+a_max = "2 m/s^2"
+jerk = "10 m/s^3"
+[[body]]
+name = "b"
+axis = "Y"
+mass = "10 kg"
+com = ["0 mm", "0 mm", "0 mm"]
+[cycle]
+profile = "s-curve"
+sync = "independent"
+jerk = "20 m/s^3"
+[[cycle.move]]
+to = { X = "1500 mm", Y = "600 mm" }
+[[cycle.move]]
+to = { X = "0 mm" }
+v_max = { X = "0.5 m/s" }
+)",
+                                       "two.toml");
+  ASSERT_TRUE(model.cycle);
+  EXPECT_DOUBLE_EQ(model.cycle->jerk[0], 20);  // the cycle's jerk
+  EXPECT_DOUBLE_EQ(model.cycle->jerk[1], 10);  // the axis' own wins
+  const CyclePlan plan = plan_cycle(model);
+  // symmetric S-curve reaching a and v: T = D/v + v/a + a/j
+  const double tx = 1.5 / 1 + 1.0 / 2 + 2.0 / 20;
+  EXPECT_NEAR(plan.steps[0].profile[0].duration(), tx, 1e-9);
+  // Y (0.6 m, jerk 10) is too short to reach v_max and finishes first; independent: it keeps its time
+  EXPECT_LT(plan.steps[0].profile[1].duration(), tx);
+  EXPECT_NEAR(plan.steps[0].move_time, tx, 1e-9);
+  // the lowered v_max: 1.5 / 0.5 + 0.5 / 2 + 2 / 20
+  EXPECT_NEAR(plan.steps[1].move_time, 1.5 / 0.5 + 0.5 / 2 + 2.0 / 20, 1e-9);
+  EXPECT_NEAR(plan.steps[0].profile[1].distance(), 0.6, 1e-15);
+  EXPECT_NEAR(plan.steps[1].profile[0].distance(), -1.5, 1e-15);
+}
+
+// synthetic histories against closed forms of the statistics
+TEST(Cycle, StatisticsOfSyntheticHistories) {
+  const int n = 200001;
+  const double T = 2.0, A = 300;
+  std::vector<double> t(n), sine(n), ramp(n), constant(n, -42.0);
+  for (int i = 0; i < n; ++i) {
+    t[i] = T * i / (n - 1);
+    sine[i] = A * std::sin(2 * kPi * t[i] / T);
+    ramp[i] = A * t[i] / T;
+  }
+  const QuantityStats s = summarize(t, sine.data());
+  EXPECT_NEAR(s.rms, A / std::sqrt(2.0), 1e-6 * A);
+  // mean of |sin|^3 over a period: 4 / (3 pi)
+  EXPECT_NEAR(s.cubic_mean, A * std::cbrt(4 / (3 * kPi)), 1e-6 * A);
+  EXPECT_NEAR(s.mean, 0, 1e-9 * A);
+  EXPECT_NEAR(s.peak, A, 1e-6 * A);
+  EXPECT_NEAR(s.t_peak, T / 4, 1e-4);
+  const QuantityStats r = summarize(t, ramp.data());
+  EXPECT_NEAR(r.rms, A / std::sqrt(3.0), 1e-6 * A);
+  EXPECT_NEAR(r.cubic_mean, A / std::cbrt(4.0), 1e-6 * A);
+  EXPECT_NEAR(r.mean, A / 2, 1e-9 * A);
+  const QuantityStats c = summarize(t, constant.data());
+  EXPECT_NEAR(c.rms, 42.0, 1e-9);  // 2e5 trapezoids of rounding
+  EXPECT_NEAR(c.cubic_mean, 42.0, 1e-9);
+  EXPECT_DOUBLE_EQ(c.min, -42.0);
+  // strided access: the same sine interleaved with zeros
+  std::vector<double> inter(2 * n, 0.0);
+  for (int i = 0; i < n; ++i) inter[2 * i] = sine[i];
+  EXPECT_DOUBLE_EQ(summarize(t, inter.data(), 2).rms, s.rms);
+}
+
+TEST(Cycle, NoCycleIsAPreconditionError) {
+  Model model = load_reference();
+  model.cycle.reset();
+  EXPECT_THROW(plan_cycle(model), PreconditionError);
+}
+
+}  // namespace
+}  // namespace gantry
