@@ -78,8 +78,9 @@ RollerVector nonnegative_least_squares(const RollerSystem& s, const Vector6& b, 
   return x;
 }
 
+// for reactions that are a spanning piece's (or the bilateral) minimum-norm solution
 RollerSolution& finish(const RollerSystem& s, const Vector6& b, RollerSolution& out) {
-  out.unbalanced = (s.A * out.x - b).norm();
+  out.unbalanced = s.left_null.rows() ? (s.left_null * b).norm() : 0.0;
   out.balanced = out.unbalanced <= 1e-9 * b.norm() + 1e-12;
   return out;
 }
@@ -97,50 +98,19 @@ bool piece_solution(const RollerSystem& s, const RollerPiece& pc, const Vector6&
     const double v = xf[static_cast<Eigen::Index>(c)];
     x[pc.cols[c]] = s.unilateral[pc.cols[c]] ? std::max(v, 0.0) : v;
   }
-  return (s.A * x - b).norm() <= 1e-9 * b.norm() + 1e-12;
+  return s.left_null.rows() == 0 || (s.left_null * b).norm() <= 1e-9 * b.norm() + 1e-12;
 }
 
 double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
   return b.dot(u) - 0.5 * x.squaredNorm();
 }
 
-}  // namespace
-
-RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw) {
-  const Vector6 b = scaled(b_raw, s.length_scale);
-  const double tol = 1e-12 * (b.norm() + 1e-300);
+// Lift-off that no precomputed piece settles (more cam followers than pieces are kept for, or a
+// load at a piece's boundary) and tipping. Kept out of line so that the common paths above stay
+// small.
+[[gnu::noinline]] RollerSolution solve_general(const RollerSystem& s, const Vector6& b, double tol) {
   RollerSolution out;
   const int n = static_cast<int>(s.A.cols());
-  if (n == 0) {
-    out.x.resize(0);
-    out.unbalanced = b.norm();
-    out.balanced = out.unbalanced <= 1e-9 * (b_raw.norm() + 1e-300);
-    return out;
-  }
-
-  // fast path: the bilateral minimum-norm reactions are admissible (no roller lifts off)
-  out.x = s.A_pinv * b;
-  bool admissible = true;
-  for (int i = 0; i < n && admissible; ++i)
-    if (s.unilateral[i] && out.x[i] < -tol) admissible = false;
-  if (admissible) {
-    out.x = project(s, out.x);
-    return finish(s, b, out);
-  }
-
-  // the piece that the bilateral solution's signs point at, then any piece whose inequalities hold
-  if (!s.pieces.empty()) {
-    const RollerVector x0 = out.x;
-    long mask = 0;
-    for (int i = 0, f = 0; i < n; ++i)
-      if (s.unilateral[i]) mask |= static_cast<long>(x0[i] >= 0) << f++;
-    const int guess = s.piece_of_mask[static_cast<size_t>(mask)];
-    const double ptol = 1e-12 * b.norm();
-    if (guess >= 0 && piece_solution(s, s.pieces[guess], b, ptol, out.x)) return finish(s, b, out);
-    for (size_t pi = 0; pi < s.pieces.size(); ++pi)
-      if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) return finish(s, b, out);
-  }
-
   // is any admissible x in equilibrium? (if not, the member tips: report the best it can do)
   const RollerVector ls = nonnegative_least_squares(s, b, tol);
   const double residual = (s.A * ls - b).norm();
@@ -193,6 +163,47 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
     out.balanced = true;
   }
   return out;
+}
+
+}  // namespace
+
+RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw) {
+  const Vector6 b = scaled(b_raw, s.length_scale);
+  const double tol = 1e-12 * (b.norm() + 1e-300);
+  RollerSolution out;
+  const int n = static_cast<int>(s.A.cols());
+  if (n == 0) {
+    out.x.resize(0);
+    out.unbalanced = b.norm();
+    out.balanced = out.unbalanced <= 1e-9 * (b_raw.norm() + 1e-300);
+    return out;
+  }
+
+  // fast path: the bilateral minimum-norm reactions are admissible (no roller lifts off)
+  out.x = s.A_pinv * b;
+  bool admissible = true;
+  for (int i = 0; i < n && admissible; ++i)
+    if (s.unilateral[i] && out.x[i] < -tol) admissible = false;
+  if (admissible) {
+    for (int i = 0; i < n; ++i)
+      if (s.unilateral[i] && out.x[i] < 0) out.x[i] = 0;
+    return finish(s, b, out);
+  }
+
+  // the piece that the bilateral solution's signs point at, then any piece whose inequalities hold
+  if (!s.pieces.empty()) {
+    const RollerVector x0 = out.x;
+    long mask = 0;
+    for (int i = 0, f = 0; i < n; ++i)
+      if (s.unilateral[i]) mask |= static_cast<long>(x0[i] >= 0) << f++;
+    const int guess = s.piece_of_mask[static_cast<size_t>(mask)];
+    const double ptol = 1e-12 * b.norm();
+    if (guess >= 0 && piece_solution(s, s.pieces[guess], b, ptol, out.x)) return finish(s, b, out);
+    for (size_t pi = 0; pi < s.pieces.size(); ++pi)
+      if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) return finish(s, b, out);
+  }
+
+  return solve_general(s, b, tol);
 }
 
 }  // namespace gantry

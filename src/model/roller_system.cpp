@@ -12,13 +12,15 @@ void build_roller_pieces(RollerSystem& sys) {
   std::vector<int> uni;
   for (int i = 0; i < n; ++i)
     if (sys.unilateral[i]) uni.push_back(i);
-  if (n == 0 || uni.size() > static_cast<size_t>(kMaxPiecewiseFollowers)) return;
+  if (n == 0) return;
   const Eigen::MatrixXd A = sys.A;
   const Eigen::JacobiSVD<Eigen::MatrixXd> full(A, Eigen::ComputeFullU);
   const double eps = 1e-10 * full.singularValues()[0];
   int rank_A = 0;
   for (Eigen::Index i = 0; i < full.singularValues().size(); ++i) rank_A += full.singularValues()[i] > eps;
   const Eigen::MatrixXd UA = full.matrixU().leftCols(rank_A);  // orthonormal basis of span(A)
+  sys.left_null = full.matrixU().rightCols(6 - rank_A).transpose();
+  if (uni.size() > static_cast<size_t>(kMaxPiecewiseFollowers)) return;
   sys.piece_of_mask.assign(size_t{1} << uni.size(), -1);
   for (long mask = 0; mask < (1L << uni.size()); ++mask) {
     RollerPiece pc;

@@ -42,6 +42,9 @@ struct RollerSystem {
   // piece of each contact mask over the cam followers (bit i: the i-th cam follower in contact)
   std::vector<RollerPiece> pieces;
   std::vector<int> piece_of_mask;
+  // rows spanning what A cannot produce (the left null space of A): a load balanced by the
+  // minimum-norm reactions of a piece that spans what A spans leaves exactly |left_null b|
+  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> left_null;
 };
 
 constexpr int kMaxPiecewiseFollowers = 12;
