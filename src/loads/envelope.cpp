@@ -198,13 +198,20 @@ void record(const Model& model, const Plan& p, const State& s, Data& data, doubl
 // roots a turn), and keeps only its mean.
 struct Series {
   int S = 1, n_rec = 0, nv = 1;
-  std::vector<Complex> c;        // [((case * nv + v) * S + h) * n_rec + j]
+  std::vector<double> mean;      // [(case * nv + v) * n_rec + j]
+  std::vector<int> first;        // index into pool of a varying record's S coefficients, or -1
+  std::vector<Complex> pool;     // the coefficients of the varying records only
   std::vector<char> varies;      // [(case * nv + v) * n_rec + j]
   std::vector<double> scale;     // per record: largest |value| seen
   std::vector<char> any_varies;  // [case * n_rec + j]
 
-  size_t at(int cs, int v, int h, int j) const { return ((static_cast<size_t>(cs) * nv + v) * S + h) * n_rec + j; }
   size_t flag(int cs, int v, int j) const { return (static_cast<size_t>(cs) * nv + v) * n_rec + j; }
+  // harmonic h of the record; slot 0 of a constant record holds its value
+  Complex coef(int cs, int v, int h, int j) const {
+    const int f = first[flag(cs, v, j)];
+    if (f < 0) return h == 0 ? Complex(mean[flag(cs, v, j)], 0) : Complex(0, 0);
+    return pool[static_cast<size_t>(f) + h];
+  }
 };
 
 Series sample_series(const Model& model, const Plan& p, Envelope& env) {
@@ -213,34 +220,71 @@ Series sample_series(const Model& model, const Plan& p, Envelope& env) {
   ser.n_rec = p.n_rec;
   ser.nv = p.nv;
   const size_t n_cases = p.cases.size();
-  std::vector<double> raw(static_cast<size_t>(p.S) * p.n_rec);
-  ser.c.assign(n_cases * p.nv * p.S * p.n_rec, Complex(0, 0));
+  ser.mean.assign(n_cases * p.nv * p.n_rec, 0.0);
+  ser.first.assign(n_cases * p.nv * p.n_rec, -1);
   ser.varies.assign(n_cases * p.nv * p.n_rec, 0);
   ser.any_varies.assign(n_cases * p.n_rec, 0);
   ser.scale.assign(p.n_rec, 0.0);
   std::vector<double> theta(p.angles.size());
   Data data(model);
-  for (size_t cs = 0; cs < n_cases; ++cs)
-    for (int v = 0; v < p.nv; ++v) {
-      const std::vector<double> x = vertex_x(p, v);
-      for (int s = 0; s < p.S; ++s) {
-        for (size_t r = 0; r < p.angles.size(); ++r) theta[r] = kTwoPi * p.sample[s][r] / (2 * p.angles[r].K + 1);
-        record(model, p, state_at(model, p, static_cast<int>(cs), x, theta), data, &raw[s * p.n_rec]);
+  // The loads are affine in the accelerations at fixed positions, angles and speeds, so a vertex
+  // is the load at zero acceleration plus +-(its change for each acceleration at +A): 1 + n_a
+  // evaluations per corner of the positions instead of 2^n_a.
+  std::vector<int> accel_dims, pos_dims;
+  for (size_t i = 0; i < p.box.size(); ++i) (p.box[i].accel ? accel_dims : pos_dims).push_back(static_cast<int>(i));
+  std::vector<double> all(static_cast<size_t>(p.nv) * p.S * p.n_rec);  // [(v * S + s) * n_rec + j]
+  std::vector<double> base(p.n_rec), step(accel_dims.size() * p.n_rec);
+  for (size_t cs = 0; cs < n_cases; ++cs) {
+    for (int s = 0; s < p.S; ++s) {
+      for (size_t r = 0; r < p.angles.size(); ++r) theta[r] = kTwoPi * p.sample[s][r] / (2 * p.angles[r].K + 1);
+      for (int pv = 0; pv < (1 << pos_dims.size()); ++pv) {
+        std::vector<double> x(p.box.size(), 0.0);
+        int v0 = 0;
+        for (size_t i = 0; i < pos_dims.size(); ++i) {
+          const bool high = (pv >> i) & 1;
+          x[pos_dims[i]] = high ? p.box[pos_dims[i]].hi : p.box[pos_dims[i]].lo;
+          if (high) v0 |= 1 << pos_dims[i];
+        }
+        record(model, p, state_at(model, p, static_cast<int>(cs), x, theta), data, base.data());
         ++env.evaluations;
+        for (size_t i = 0; i < accel_dims.size(); ++i) {
+          std::vector<double> xa = x;
+          xa[accel_dims[i]] = p.box[accel_dims[i]].hi;
+          record(model, p, state_at(model, p, static_cast<int>(cs), xa, theta), data, &step[i * p.n_rec]);
+          ++env.evaluations;
+          for (int j = 0; j < p.n_rec; ++j) step[i * p.n_rec + j] -= base[j];
+        }
+        for (int av = 0; av < (1 << accel_dims.size()); ++av) {
+          int v = v0;
+          for (size_t i = 0; i < accel_dims.size(); ++i)
+            if ((av >> i) & 1) v |= 1 << accel_dims[i];
+          double* out = &all[(static_cast<size_t>(v) * p.S + s) * p.n_rec];
+          for (int j = 0; j < p.n_rec; ++j) {
+            double f = base[j];
+            for (size_t i = 0; i < accel_dims.size(); ++i) f += ((av >> i) & 1 ? 1.0 : -1.0) * step[i * p.n_rec + j];
+            out[j] = f;
+          }
+        }
       }
+    }
+    for (int v = 0; v < p.nv; ++v) {
+      const double* rawv = &all[static_cast<size_t>(v) * p.S * p.n_rec];
+      const auto raw_at = [&](size_t idx) { return rawv[idx]; };
       for (int j = 0; j < p.n_rec; ++j) {
         double lo = kInf, hi = -kInf, mean = 0;
         for (int s = 0; s < p.S; ++s) {
-          const double f = raw[s * p.n_rec + j];
+          const double f = raw_at(s * p.n_rec + j);
           lo = std::min(lo, f), hi = std::max(hi, f), mean += f;
           ser.scale[j] = std::max(ser.scale[j], std::abs(f));
         }
         mean /= p.S;
         const int csi = static_cast<int>(cs);
-        ser.c[ser.at(csi, v, 0, j)] = mean;  // harmonic slot 0 holds the mean when constant
-        if (hi - lo <= 1e-13 * std::max(std::abs(lo), std::abs(hi))) continue;
+        ser.mean[ser.flag(csi, v, j)] = mean;
+        if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) continue;
         ser.varies[ser.flag(csi, v, j)] = 1;
         ser.any_varies[cs * p.n_rec + j] = 1;
+        ser.first[ser.flag(csi, v, j)] = static_cast<int>(ser.pool.size());
+        ser.pool.resize(ser.pool.size() + p.S);
         // discrete Fourier transform on the tensor grid: exact for degree <= K (no aliasing)
         for (int h = 0; h < p.S; ++h) {
           Complex sum = 0;
@@ -248,12 +292,13 @@ Series sample_series(const Model& model, const Plan& p, Envelope& env) {
             double phase = 0;
             for (size_t r = 0; r < p.angles.size(); ++r)
               phase -= kTwoPi * p.harmonic[h][r] * p.sample[s][r] / (2 * p.angles[r].K + 1);
-            sum += raw[s * p.n_rec + j] * Complex(std::cos(phase), std::sin(phase));
+            sum += raw_at(s * p.n_rec + j) * Complex(std::cos(phase), std::sin(phase));
           }
-          ser.c[ser.at(csi, v, h, j)] = sum / static_cast<double>(p.S);
+          ser.pool[static_cast<size_t>(ser.first[ser.flag(csi, v, j)]) + h] = sum / static_cast<double>(p.S);
         }
       }
     }
+  }
   return ser;
 }
 
@@ -269,9 +314,9 @@ void phases(const Plan& p, const std::vector<double>& theta, std::vector<Complex
 
 // value of record j at (case, vertex) for the given phases
 double series_value(const Series& ser, int cs, int v, int j, const std::vector<Complex>& ph) {
-  if (!ser.varies[ser.flag(cs, v, j)]) return ser.c[ser.at(cs, v, 0, j)].real();
+  if (!ser.varies[ser.flag(cs, v, j)]) return ser.coef(cs, v, 0, j).real();
   double f = 0;
-  for (int h = 0; h < ser.S; ++h) f += (ser.c[ser.at(cs, v, h, j)] * ph[h]).real();
+  for (int h = 0; h < ser.S; ++h) f += (ser.coef(cs, v, h, j) * ph[h]).real();
   return f;
 }
 
@@ -308,7 +353,7 @@ void search_affine(const Plan& p, const Series& ser, int cs, int j, double sign,
   for (int v = 0; v < p.nv; ++v)
     if (ser.varies[ser.flag(cs, v, j)])
       for (int h = 0; h < p.S; ++h) {
-        const double a = std::abs(ser.c[ser.at(cs, v, h, j)]);
+        const double a = std::abs(ser.coef(cs, v, h, j));
         for (size_t r = 0; r < m; ++r)
           for (size_t q = 0; q < m; ++q) B[(v * m + r) * m + q] += a * std::abs(p.harmonic[h][r] * p.harmonic[h][q]);
       }
@@ -329,11 +374,11 @@ void search_affine(const Plan& p, const Series& ser, int cs, int j, double sign,
     for (int v = 0; v < p.nv; ++v) {
       double f = 0, u = 0;
       if (!ser.varies[ser.flag(cs, v, j)]) {
-        f = u = sign * ser.c[ser.at(cs, v, 0, j)].real();
+        f = u = sign * ser.coef(cs, v, 0, j).real();
       } else {
         std::fill(grad.begin(), grad.end(), 0.0);
         for (int h = 0; h < p.S; ++h) {
-          const Complex t = ser.c[ser.at(cs, v, h, j)] * ph[h];
+          const Complex t = ser.coef(cs, v, h, j) * ph[h];
           f += t.real();
           for (size_t r = 0; r < m; ++r) grad[r] -= p.harmonic[h][r] * t.imag();  // d/dtheta of Re(c e^{i h theta})
         }
@@ -455,9 +500,8 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
       for (int c = 0; c < 6; ++c) {
         const int j = guide_rec(n, ri, c);
         const int w = v | (1 << i);
-        depends |=
-            ser.varies[ser.flag(cs, v, j)] || ser.varies[ser.flag(cs, w, j)] ||
-            std::abs(ser.c[ser.at(cs, v, 0, j)] - ser.c[ser.at(cs, w, 0, j)]) > 1e-13 * bscale * (c < 3 ? 1.0 : len);
+        depends |= ser.varies[ser.flag(cs, v, j)] || ser.varies[ser.flag(cs, w, j)] ||
+                   std::abs(ser.coef(cs, v, 0, j) - ser.coef(cs, w, 0, j)) > 1e-13 * bscale * (c < 3 ? 1.0 : len);
       }
     }
     if (depends) rel.push_back(static_cast<int>(i));
@@ -482,7 +526,7 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
       for (int h = 0; h < p.S; ++h)
         for (size_t r = 0; r < m; ++r)
           per_r[r][comp] +=
-              std::abs(ser.c[ser.at(cs, root_v[c], h, j)]) * std::abs(p.harmonic[h][r]) / (comp < 3 ? 1.0 : len);
+              std::abs(ser.coef(cs, root_v[c], h, j)) * std::abs(p.harmonic[h][r]) / (comp < 3 ? 1.0 : len);
     }
     for (size_t r = 0; r < m; ++r) amp[r] = std::max(amp[r], per_r[r].norm());
   }

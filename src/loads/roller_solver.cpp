@@ -195,10 +195,33 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
     const RollerVector x0 = out.x;
     long mask = 0;
     for (int i = 0, f = 0; i < n; ++i)
-      if (s.unilateral[i]) mask |= static_cast<long>(x0[i] >= 0) << f++;
-    const int guess = s.piece_of_mask[static_cast<size_t>(mask)];
+      if (s.unilateral[i]) mask |= static_cast<long>(x0[i] >= -tol) << f++;  // ties count as contact
+    // active set on the pieces, one follower at a time: the most violated inequality of the
+    // current piece flips its follower (out if the piece would pull it, in if its multiplier
+    // says it would push), keeping to pieces that span what A spans, until all hold
     const double ptol = 1e-12 * b.norm();
-    if (guess >= 0 && piece_solution(s, s.pieces[guess], b, ptol, out.x)) return finish(s, b, out);
+    const auto spans = [&](long m) {
+      const int pi = s.piece_of_mask[static_cast<size_t>(m)];
+      return pi >= 0 && s.pieces[pi].spans;
+    };
+    if (!spans(mask)) mask = static_cast<long>(s.piece_of_mask.size()) - 1;  // every follower in contact
+    int guess = -1;
+    for (int it = 0; it < 4 * n + 8 && spans(mask); ++it) {
+      guess = s.piece_of_mask[static_cast<size_t>(mask)];
+      const RollerPiece& pc = s.pieces[guess];
+      double worst = -ptol;
+      long flip = 0;
+      for (size_t g = 0; g < pc.ineq.size(); ++g) {
+        const double v = pc.ineq[g].dot(b) / pc.ineq_norm[g];
+        const long bit = 1L << s.follower_bit[pc.ineq_unknown[g]];
+        if (v < worst && spans(mask ^ bit)) worst = v, flip = bit;
+      }
+      if (flip == 0) {
+        if (piece_solution(s, pc, b, ptol, out.x)) return finish(s, b, out);
+        break;
+      }
+      mask ^= flip;
+    }
     for (size_t pi = 0; pi < s.pieces.size(); ++pi)
       if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) return finish(s, b, out);
   }

@@ -22,6 +22,8 @@ void build_roller_pieces(RollerSystem& sys) {
   sys.left_null = full.matrixU().rightCols(6 - rank_A).transpose();
   if (uni.size() > static_cast<size_t>(kMaxPiecewiseFollowers)) return;
   sys.piece_of_mask.assign(size_t{1} << uni.size(), -1);
+  sys.follower_bit.assign(n, -1);
+  for (size_t f = 0; f < uni.size(); ++f) sys.follower_bit[uni[f]] = static_cast<int>(f);
   for (long mask = 0; mask < (1L << uni.size()); ++mask) {
     RollerPiece pc;
     for (int i = 0, f = 0; i < n; ++i) {
@@ -48,10 +50,16 @@ void build_roller_pieces(RollerSystem& sys) {
     for (Eigen::Index r = 0; r < pc.P.rows(); ++r) pc.row_norm.push_back(pc.P.row(r).norm());
     pc.spans = rank == rank_A;
     for (size_t c = 0; c < pc.cols.size(); ++c)
-      if (sys.unilateral[pc.cols[c]]) pc.ineq.push_back(pc.P.row(static_cast<Eigen::Index>(c)).transpose());
+      if (sys.unilateral[pc.cols[c]]) {
+        pc.ineq.push_back(pc.P.row(static_cast<Eigen::Index>(c)).transpose());
+        pc.ineq_unknown.push_back(pc.cols[c]);
+      }
     if (pc.spans) {
       for (const int u : uni)
-        if (std::find(pc.cols.begin(), pc.cols.end(), u) == pc.cols.end()) pc.ineq.push_back(-(Ginv * A.col(u)));
+        if (std::find(pc.cols.begin(), pc.cols.end(), u) == pc.cols.end()) {
+          pc.ineq.push_back(-(Ginv * A.col(u)));
+          pc.ineq_unknown.push_back(u);
+        }
     } else {
       // b must lie in span(A_F): every direction of span(A) orthogonal to it reads zero
       const Eigen::MatrixXd UF = svd.matrixU().leftCols(rank);
@@ -61,6 +69,8 @@ void build_roller_pieces(RollerSystem& sys) {
         if (rs.singularValues()[i] > 1e-8) {
           pc.ineq.push_back(rs.matrixU().col(i));
           pc.ineq.push_back(-rs.matrixU().col(i));
+          pc.ineq_unknown.push_back(-1);
+          pc.ineq_unknown.push_back(-1);
         }
     }
     for (const Vector6& g : pc.ineq) pc.ineq_norm.push_back(g.norm());

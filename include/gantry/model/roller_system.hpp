@@ -24,7 +24,8 @@ struct RollerPiece {
   std::vector<double> row_norm;  // of P's rows
   std::vector<Vector6> ineq;     // g with g.b >= 0 where the piece holds
   std::vector<double> ineq_norm;
-  bool spans = false;  // A_F spans what A spans
+  std::vector<int> ineq_unknown;  // the cam follower each inequality is about (-1: span condition)
+  bool spans = false;             // A_F spans what A spans
 };
 
 // Unknowns x (one radial per roller, one axial per roller that has one) and the 6 x n matrix A
@@ -42,6 +43,7 @@ struct RollerSystem {
   // piece of each contact mask over the cam followers (bit i: the i-th cam follower in contact)
   std::vector<RollerPiece> pieces;
   std::vector<int> piece_of_mask;
+  std::vector<int> follower_bit;  // per unknown: its bit in a contact mask, -1 for a bilateral one
   // rows spanning what A cannot produce (the left null space of A): a load balanced by the
   // minimum-norm reactions of a piece that spans what A spans leaves exactly |left_null b|
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> left_null;
