@@ -6,3 +6,10 @@ add_test(NAME example_fp4_reference COMMAND gantry loads)
 set_tests_properties(example_fp4_reference PROPERTIES PASS_REGULAR_EXPRESSION "T12 +4668\\.4")
 add_test(NAME example_fp4_paper COMMAND gantry loads --method paper)
 set_tests_properties(example_fp4_paper PROPERTIES PASS_REGULAR_EXPRESSION "M_z4 \\(paper 3\\.2\\): 21\\.61 N\\*m")
+add_test(NAME example_pick_place_cycle
+         COMMAND gantry cycle ${CMAKE_CURRENT_SOURCE_DIR}/pick_place_cycle.toml --summary)
+set_tests_properties(example_pick_place_cycle PROPERTIES PASS_REGULAR_EXPRESSION "cycle time 8\\.2000 s")
+# the yaw moment at O3 in its worst configuration (docs/theory.md 3.5)
+add_test(NAME example_fp4_envelope COMMAND gantry envelope)
+set_tests_properties(example_fp4_envelope PROPERTIES PASS_REGULAR_EXPRESSION
+                     "centres\\.X\\.moment_Nm\\.z +N\\*m +-3238\\.1 +3238\\.1")

@@ -83,8 +83,10 @@ std::string envelope_table(const Model& model, const Envelope& env) {
     if (q.lift_off) flags += "lift-off ";
     if (!exact_extreme(q.max, scale) || !exact_extreme(q.min, scale))
       flags += fmt::format("(bounds {:.1f}..{:.1f}) ", q.min.bound, q.max.bound);
-    s += fmt::format("{:<30}{:>5}{:>13.1f}{:>13.1f}  {}{}\n", q.name, q.unit, q.min.value == 0 ? 0.0 : q.min.value,
-                     q.max.value == 0 ? 0.0 : q.max.value, flags, brief(model, q.max.at));
+    // rounding residue (1e-13 N) would print as "-0.0"
+    const auto shown = [](double v) { return std::abs(v) < 0.05 ? 0.0 : v; };
+    s += fmt::format("{:<30}{:>5}{:>13.1f}{:>13.1f}  {}{}\n", q.name, q.unit, shown(q.min.value), shown(q.max.value),
+                     flags, brief(model, q.max.at));
   }
   s += fmt::format(
       "\n{} load evaluations, {} search boxes. Accelerations in m/s^2 or rad/s^2, speeds in m/s or "
