@@ -112,8 +112,9 @@ BENCHMARK(BM_MujocoInverseFp4);
 
 void BM_EnvelopeFp4(benchmark::State& st) {
   const Model model = load_reference();
+  EnvelopeWorkspace workspace;  // kept between calls, as a design loop would
   for (auto _ : st) {
-    Envelope e = compute_envelope(model);
+    Envelope e = compute_envelope(model, {}, workspace);
     benchmark::DoNotOptimize(e.quantities.data());
   }
 }

@@ -214,8 +214,8 @@ struct Series {
   }
 };
 
-Series sample_series(const Model& model, const Plan& p, Envelope& env) {
-  Series ser;
+void sample_series(const Model& model, const Plan& p, Envelope& env, Series& ser, std::vector<double>& all) {
+  ser.pool.clear();
   ser.S = p.S;
   ser.n_rec = p.n_rec;
   ser.nv = p.nv;
@@ -232,8 +232,8 @@ Series sample_series(const Model& model, const Plan& p, Envelope& env) {
   // evaluations per corner of the positions instead of 2^n_a.
   std::vector<int> accel_dims, pos_dims;
   for (size_t i = 0; i < p.box.size(); ++i) (p.box[i].accel ? accel_dims : pos_dims).push_back(static_cast<int>(i));
-  std::vector<double> all(static_cast<size_t>(p.nv) * p.S * p.n_rec);  // [(v * S + s) * n_rec + j]
-  std::vector<double> base(p.n_rec), step(accel_dims.size() * p.n_rec);
+  all.assign(static_cast<size_t>(p.nv) * p.S * p.n_rec, 0.0);  // [(v * S + s) * n_rec + j]
+  std::vector<double> base(p.n_rec), step(accel_dims.size() * p.n_rec), corners;
   for (size_t cs = 0; cs < n_cases; ++cs) {
     for (int s = 0; s < p.S; ++s) {
       for (size_t r = 0; r < p.angles.size(); ++r) theta[r] = kTwoPi * p.sample[s][r] / (2 * p.angles[r].K + 1);
@@ -254,16 +254,29 @@ Series sample_series(const Model& model, const Plan& p, Envelope& env) {
           ++env.evaluations;
           for (int j = 0; j < p.n_rec; ++j) step[i * p.n_rec + j] -= base[j];
         }
-        for (int av = 0; av < (1 << accel_dims.size()); ++av) {
-          int v = v0;
-          for (size_t i = 0; i < accel_dims.size(); ++i)
-            if ((av >> i) & 1) v |= 1 << accel_dims[i];
-          double* out = &all[(static_cast<size_t>(v) * p.S + s) * p.n_rec];
-          for (int j = 0; j < p.n_rec; ++j) {
-            double f = base[j];
-            for (size_t i = 0; i < accel_dims.size(); ++i) f += ((av >> i) & 1 ? 1.0 : -1.0) * step[i * p.n_rec + j];
-            out[j] = f;
+        // every sign pattern of the accelerations, by doubling: start from all at -A and add
+        // 2 x (change at +A) for each acceleration in turn (vectorisable, no branches)
+        const int na = static_cast<int>(accel_dims.size());
+        corners.resize((size_t{1} << na) * p.n_rec);
+        for (int j = 0; j < p.n_rec; ++j) {
+          double f = base[j];
+          for (int i = 0; i < na; ++i) f -= step[i * p.n_rec + j];
+          corners[j] = f;
+        }
+        for (int i = 0; i < na; ++i) {
+          const double* st = &step[i * p.n_rec];
+          for (int k = 0; k < (1 << i); ++k) {
+            const double* from = &corners[static_cast<size_t>(k) * p.n_rec];
+            double* to = &corners[static_cast<size_t>(k | (1 << i)) * p.n_rec];
+            for (int j = 0; j < p.n_rec; ++j) to[j] = from[j] + 2 * st[j];
           }
+        }
+        for (int av = 0; av < (1 << na); ++av) {
+          int v = v0;
+          for (int i = 0; i < na; ++i)
+            if ((av >> i) & 1) v |= 1 << accel_dims[i];
+          std::copy_n(&corners[static_cast<size_t>(av) * p.n_rec], p.n_rec,
+                      &all[(static_cast<size_t>(v) * p.S + s) * p.n_rec]);
         }
       }
     }
@@ -299,7 +312,6 @@ Series sample_series(const Model& model, const Plan& p, Envelope& env) {
       }
     }
   }
-  return ser;
 }
 
 // e^{i h.theta} for every harmonic
@@ -764,11 +776,26 @@ double quantity_value(const QuantityEnvelope& q, const Data& data) {
   return 0;
 }
 
+struct EnvelopeWorkspace::Impl {
+  Series series;
+  std::vector<double> samples;
+};
+
+EnvelopeWorkspace::EnvelopeWorkspace() : impl(std::make_unique<Impl>()) {}
+EnvelopeWorkspace::~EnvelopeWorkspace() = default;
+
 Envelope compute_envelope(const Model& model, const EnvelopeOptions& options) {
+  EnvelopeWorkspace workspace;
+  return compute_envelope(model, options, workspace);
+}
+
+Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, EnvelopeWorkspace& workspace) {
   check_structure(model);
   Envelope env;
   const Plan p = make_plan(model);
-  const Series ser = sample_series(model, p, env);
+  EnvelopeWorkspace::Impl& w = *workspace.impl;
+  sample_series(model, p, env, w.series, w.samples);
+  const Series& ser = w.series;
   env.quantities = envelope_quantities(model);
   const int n = model.n_axes();
 

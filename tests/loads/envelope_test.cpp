@@ -331,5 +331,23 @@ TEST(Envelope, LoadsAreTrigonometricPolynomialsOfTheStatedDegree) {
   }
 }
 
+// A reused workspace gives the same envelope, also after serving another model.
+TEST(Envelope, WorkspaceReuseGivesTheSameResult) {
+  const Model fp4 = load_reference();
+  Generator gen(2);
+  const Model other = gen.chain(2, 0);
+  EnvelopeWorkspace ws;
+  const Envelope a = compute_envelope(fp4, {}, ws);
+  const Envelope b = compute_envelope(other, {}, ws);
+  const Envelope c = compute_envelope(fp4, {}, ws);
+  const Envelope d = compute_envelope(other);
+  ASSERT_EQ(a.quantities.size(), c.quantities.size());
+  for (size_t i = 0; i < a.quantities.size(); ++i) {
+    EXPECT_EQ(a.quantities[i].max.value, c.quantities[i].max.value);
+    EXPECT_EQ(a.quantities[i].min.bound, c.quantities[i].min.bound);
+  }
+  for (size_t i = 0; i < b.quantities.size(); ++i) EXPECT_EQ(b.quantities[i].max.bound, d.quantities[i].max.bound);
+}
+
 }  // namespace
 }  // namespace gantry

@@ -24,6 +24,7 @@
 // a proven limit on the true extreme, equal to the value when the search closed the gap.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,9 +66,20 @@ struct Envelope {
   long boxes = 0;                     // branch-and-bound boxes examined
 };
 
+// The buffers of compute_envelope (a few hundred kB for the FP 4), kept between calls so that
+// repeated searches (a design loop, a benchmark) do not allocate them again. One per thread.
+class EnvelopeWorkspace {
+ public:
+  EnvelopeWorkspace();
+  ~EnvelopeWorkspace();
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+
 // The exact envelope. Throws InputError for a chain it cannot search exactly (a linear axis
 // outboard of a rotary one).
 Envelope compute_envelope(const Model& model, const EnvelopeOptions& options = {});
+Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, EnvelopeWorkspace& workspace);
 
 // The reported quantities of a model, in the order compute_envelope lists them, with max and min
 // unset.
