@@ -87,7 +87,15 @@ State parse_state(const Model& model, const StateOptions& opt, std::vector<std::
     else if (v == "0")
       s.a[k] = 0;
     else {
-      s.a[k] = value_of(axis, "--accel", v, dim::acceleration, dim::angular_acceleration);
+      try {
+        s.a[k] = value_of(axis, "--accel", v, dim::acceleration, dim::angular_acceleration);
+      } catch (const std::invalid_argument& e) {
+        const std::string msg = e.what();
+        if (msg.find("expected") != std::string::npos) throw;
+        throw std::invalid_argument(
+            fmt::format("{}, expected +, -, 0 or {}", msg,
+                        describe(axis.kind == AxisKind::linear ? dim::acceleration : dim::angular_acceleration)));
+      }
       if (std::abs(s.a[k]) > std::max(axis.a_max, axis.d_max) * (1 + 1e-12))
         warnings.push_back(fmt::format("warning: --accel {}={} exceeds the axis' limit", axis.name, v));
     }

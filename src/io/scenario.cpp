@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -56,15 +57,15 @@ void read_axis(TableReader& t, Axis& axis, Model& model) {
     for (size_t i = 0; i < rollers->size(); ++i) {
       const toml::table* rt = rollers->get(i)->as_table();
       if (!rt) t.fail_at(*rollers->get(i), "roller", "expected [[axis.roller]] tables");
-      TableReader rr(*rt, t.file(), fmt::format("axis {} roller {}", quoted(axis.name), i + 1));
+      TableReader rr(*rt, t.file(), fmt::format("axis {} roller {}", io::quoted(axis.name), i + 1));
       Roller r;
       read_roller(rr, r);
       if (!names.insert(r.name).second)
-        rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", quoted(r.name)));
+        rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", io::quoted(r.name)));
       for (const Roller& other : axis.rollers)
         if ((other.p_OR - r.p_OR).norm() < 1e-9 && (other.radial - r.radial).norm() < 1e-9)
           rr.fail("at", fmt::format("roller {} has the point and direction of {}, expected distinct rollers",
-                                    quoted(r.name), quoted(other.name)));
+                                    io::quoted(r.name), io::quoted(other.name)));
       axis.rollers.push_back(r);
     }
     if (axis.rollers.size() > kMaxRollersPerAxis)
@@ -83,11 +84,11 @@ void read_body(TableReader& t, Body& body, Model& model) {
   if (!roles.count(body.role))
     t.fail("role",
            fmt::format("unknown role {}, expected object, effector, orientation, flange, vertical, carriage or beam",
-                       quoted(body.role)));
+                       io::quoted(body.role)));
   const std::string axis_name = t.string("axis");
   body.axis = model.axis_index(axis_name);
   if (body.axis < 0)
-    t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", quoted(axis_name)));
+    t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", io::quoted(axis_name)));
   std::optional<double> mass = t.optional_quantity("mass", dim::mass);
   body.com = t.vector_quantity("com", dim::length);
   check_lever(t, "com", body.com, model);
@@ -131,7 +132,7 @@ void read_general_form(TableReader& root, Model& model) {
     Axis axis;
     read_axis(t, axis, model);
     if (model.axis_index(axis.name) >= 0)
-      t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", quoted(axis.name)));
+      t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", io::quoted(axis.name)));
     t.finish();
     model.axes.push_back(std::move(axis));
   }
@@ -144,7 +145,7 @@ void read_general_form(TableReader& root, Model& model) {
     Body body;
     read_body(t, body, model);
     if (model.body_index(body.name) >= 0)
-      t.fail("name", fmt::format("body {} appears twice, expected unique body names", quoted(body.name)));
+      t.fail("name", fmt::format("body {} appears twice, expected unique body names", io::quoted(body.name)));
     model.bodies.push_back(std::move(body));
   }
 }
@@ -153,7 +154,7 @@ void read_general_form(TableReader& root, Model& model) {
 
 void read_drive(TableReader& t, Axis& axis) {
   if (const toml::table* drive = t.optional_table("drive")) {
-    TableReader d(*drive, t.file(), fmt::format("axis {} drive", quoted(axis.name)));
+    TableReader d(*drive, t.file(), fmt::format("axis {} drive", io::quoted(axis.name)));
     if (auto count = d.optional_integer("count")) {
       if (*count < 1) d.fail("count", fmt::format("{} drives, expected at least 1", *count));
       axis.drive.count = *count;
@@ -173,7 +174,7 @@ void read_axis_motion(TableReader& t, Axis& axis, bool origin_given_elsewhere) {
   else if (kind == "rotary")
     axis.kind = AxisKind::rotary;
   else
-    t.fail("kind", fmt::format("unknown kind {}, expected \"linear\" or \"rotary\"", quoted(kind)));
+    t.fail("kind", fmt::format("unknown kind {}, expected \"linear\" or \"rotary\"", io::quoted(kind)));
   const bool rotary = axis.kind == AxisKind::rotary;
   axis.direction = t.direction("direction");
   if (origin_given_elsewhere) {
@@ -223,7 +224,7 @@ void read_external_loads(TableReader& root, Model& model) {
     ExternalLoad ext;
     const std::string body = t.string("body");
     ext.body = model.body_index(body);
-    if (ext.body < 0) t.fail("body", fmt::format("no body named {}, expected one of the bodies", quoted(body)));
+    if (ext.body < 0) t.fail("body", fmt::format("no body named {}, expected one of the bodies", io::quoted(body)));
     ext.point = t.optional_vector_quantity("at", dim::length).value_or(model.bodies[ext.body].com);
     ext.force = t.optional_vector_quantity("force", dim::force).value_or(Vector3::Zero());
     ext.moment = t.optional_vector_quantity("moment", dim::moment).value_or(Vector3::Zero());
@@ -313,6 +314,9 @@ Model compile_scenario(std::string_view text, const std::string& file) {
 }
 
 Model load_scenario_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "is a directory, expected a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open the file, expected a readable scenario file");
   std::ostringstream ss;

@@ -91,6 +91,9 @@ void apply_factor(std::string_view factor, int sign, Quantity& q, std::string_vi
       q.dimension = times(q.dimension, u.dimension, sign * power);
       return;
     }
+  if (factor.find(' ') != std::string_view::npos)
+    throw std::invalid_argument(
+        fmt::format("unknown unit '{}' in \"{}\" (units are joined by '*' or '/', like \"kg*m^2\")", factor, whole));
   throw std::invalid_argument(fmt::format("unknown unit '{}' in \"{}\"", factor, whole));
 }
 
@@ -149,6 +152,9 @@ Quantity parse_quantity(std::string_view text) {
   const char* end = s.data() + s.size();
   if (!s.empty() && s.front() == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range)
+    throw std::invalid_argument(
+        fmt::format("the number in \"{}\" is out of range, expected a finite value of reasonable size", text));
   if (ec != std::errc{} || ptr == begin)
     throw std::invalid_argument(fmt::format("\"{}\" does not start with a number", text));
   if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("\"{}\" is not a finite number", text));

@@ -432,8 +432,9 @@ TEST_F(CliTest, OtherBadStateOptions) {
       {"--at X=1mm,X=2mm", "gantry loads: error: --at: axis 'X' named twice, expected each axis once\n"},
       {"--vel X=2rad/s",
        "gantry loads: error: --vel X=2rad/s: \"2rad/s\" is an angular speed, expected a speed, like \"150 m/min\"\n"},
-      // no "expected ..." here: see the report
-      {"--accel X=fast", "gantry loads: error: --accel X=fast: \"fast\" does not start with a number\n"},
+      {"--accel X=fast",
+       "gantry loads: error: --accel X=fast: \"fast\" does not start with a number, expected +, -, 0 or an "
+       "acceleration, like \"2.5 m/s^2\"\n"},
   };
   for (const Case& c : cases) {
     const Result r = run(std::string("loads ") + c.args + " -o " + q("out.json"));
@@ -448,6 +449,14 @@ TEST_F(CliTest, MissingFile) {
   const Result r = run("loads " + shell_quote(p) + " -o " + q("out.json"));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, p + ": error: cannot open the file, expected a readable scenario file\n");
+  EXPECT_FALSE(fs::exists(file("out.json")));
+}
+
+TEST_F(CliTest, DirectoryGivenAsFile) {
+  const std::string p = dir_.string();
+  const Result r = run("loads " + shell_quote(p) + " -o " + q("out.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, p + ": error: is a directory, expected a scenario file\n");
   EXPECT_FALSE(fs::exists(file("out.json")));
 }
 
