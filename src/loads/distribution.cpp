@@ -40,7 +40,7 @@ void distribute_guide_load(const Model& model, Data& data, int k, const Vector6&
   AxisLoads& out = data.axis[k];
   double radial_sum = 0;
   if (!axis.rollers.empty()) {
-    const RollerSolution sol = solve_roller_reactions(axis.guide, b);
+    const RollerSolution sol = solve_roller_reactions(axis.guide, b, &out.roller_piece);
     for (auto& r : out.rollers) r = RollerLoad{};
     for (size_t u = 0; u < axis.guide.roller.size(); ++u) {
       RollerLoad& rl = out.rollers[axis.guide.roller[u]];

@@ -167,7 +167,7 @@ double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
 
 }  // namespace
 
-RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw) {
+RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw, int* piece_hint) {
   const Vector6 b = scaled(b_raw, s.length_scale);
   const double tol = 1e-12 * (b.norm() + 1e-300);
   RollerSolution out;
@@ -178,6 +178,14 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
     out.balanced = out.unbalanced <= 1e-9 * (b_raw.norm() + 1e-300);
     return out;
   }
+  int dummy = -1;
+  int& hint = piece_hint ? *piece_hint : dummy;
+  // warm start: the piece of the caller's last solve (a history's next sample is nearly always
+  // in the same one), proven by its inequalities like any other
+  if (hint >= 0 && hint < static_cast<int>(s.pieces.size()) &&
+      piece_solution(s, s.pieces[hint], b, 1e-12 * b.norm(), out.x))
+    return finish(s, b, out);
+  hint = -1;
 
   // fast path: the bilateral minimum-norm reactions are admissible (no roller lifts off)
   out.x = s.A_pinv * b;
@@ -187,6 +195,7 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
   if (admissible) {
     for (int i = 0; i < n; ++i)
       if (s.unilateral[i] && out.x[i] < 0) out.x[i] = 0;
+    if (!s.piece_of_mask.empty()) hint = s.piece_of_mask.back();  // every follower in contact
     return finish(s, b, out);
   }
 
@@ -217,13 +226,19 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
         if (v < worst && spans(mask ^ bit)) worst = v, flip = bit;
       }
       if (flip == 0) {
-        if (piece_solution(s, pc, b, ptol, out.x)) return finish(s, b, out);
+        if (piece_solution(s, pc, b, ptol, out.x)) {
+          hint = guess;
+          return finish(s, b, out);
+        }
         break;
       }
       mask ^= flip;
     }
     for (size_t pi = 0; pi < s.pieces.size(); ++pi)
-      if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) return finish(s, b, out);
+      if (static_cast<int>(pi) != guess && piece_solution(s, s.pieces[pi], b, ptol, out.x)) {
+        hint = static_cast<int>(pi);
+        return finish(s, b, out);
+      }
   }
 
   return solve_general(s, b, tol);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "gantry/io/scenario.hpp"
 #include "gantry/loads/evaluate.hpp"
 #include "gantry/model/finalize.hpp"
 
@@ -259,6 +260,32 @@ TEST(RollerSolver, DegenerateLoadsGetTheMinimumNormReactions) {
     ++tested;
   }
   EXPECT_GT(tested, 100);
+}
+
+// The warm start changes nothing but the path: a sequence of random loads on the FP 4's layouts,
+// solved with the hint carried from one to the next, gives the cold solutions.
+TEST(RollerSolver, WarmStartGivesTheColdSolutions) {
+  const Model m = load_reference();
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int k = 0; k < 3; ++k) {
+    const RollerSystem& s = m.axes[k].guide;
+    int hint = -1, hinted = 0;
+    for (int i = 0; i < 1000; ++i) {
+      Vector6 b;
+      b << U(rng), U(rng), U(rng), U(rng), U(rng), U(rng);
+      b *= 1000;
+      if (i % 3) b[k == 2 ? 1 : 2] = std::abs(b[k == 2 ? 1 : 2]) + 2000;          // mostly pressed one way
+      b.head<3>() -= b.head<3>().dot(m.axes[k].direction) * m.axes[k].direction;  // the drive's part
+      const int before = hint;
+      const RollerSolution warm = solve_roller_reactions(s, b, &hint);
+      const RollerSolution cold = solve_roller_reactions(s, b);
+      hinted += before >= 0 && before == hint;
+      ASSERT_EQ(warm.balanced, cold.balanced);
+      EXPECT_LT((warm.x - cold.x).norm(), 1e-9 * (1 + cold.x.norm())) << "axis " << k << " load " << i;
+    }
+    EXPECT_GT(hinted, 100) << "axis " << k;  // the hint was used, not only carried
+  }
 }
 
 }  // namespace

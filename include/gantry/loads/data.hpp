@@ -28,6 +28,8 @@ struct AxisLoads {
   std::vector<RollerLoad> rollers;  // (axis.rollers.size())
   bool balanced = true;             // false: the rollers cannot hold the guide load (the member tips)
   double unbalanced = 0;            // norm of the wrench the rollers could not balance [N or N*m]
+  int roller_piece = -1;            // the rollers' linear piece at the last evaluation, tried first at
+                                    // the next (a warm start; any value gives the same results)
 };
 
 struct Data {

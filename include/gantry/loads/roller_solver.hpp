@@ -18,6 +18,8 @@ struct RollerSolution {
 // on the others; u is found by a semismooth Newton iteration on the concave dual with a line search
 // (finite for this piecewise quadratic). When A x = b has no admissible solution (the member tips),
 // returns the least-squares best and balanced = false.
-RollerSolution solve_roller_reactions(const RollerSystem& system, const Vector6& b);
+// piece_hint (optional, in and out): the linear piece (RollerSystem::pieces) to try first, and on
+// return the piece that solved it (-1 when none did): a warm start for a sequence of loads.
+RollerSolution solve_roller_reactions(const RollerSystem& system, const Vector6& b, int* piece_hint = nullptr);
 
 }  // namespace gantry
