@@ -60,7 +60,7 @@ struct Plan {
 };
 
 int centre_rec(int k, int c) { return 6 * k + c; }
-int drive_rec(const Plan&, int n_axes, int k) { return 6 * n_axes + k; }
+int drive_rec(int n_axes, int k) { return 6 * n_axes + k; }
 int guide_rec(int n_axes, int ri, int c) { return 7 * n_axes + 6 * ri + c; }
 
 double clamp_ref(double lo, double hi) { return std::clamp(0.0, lo, hi); }
@@ -185,7 +185,7 @@ void record(const Model& model, const Plan& p, const State& s, Data& data, doubl
     const Wrench& w = data.axis[k].centre_load_W;
     for (int c = 0; c < 3; ++c) out[centre_rec(k, c)] = w.force[c], out[centre_rec(k, 3 + c)] = w.moment[c];
     const Vector6 b = split_drive_load(model, data, k);
-    out[drive_rec(p, n, k)] = data.axis[k].drive;
+    out[drive_rec(n, k)] = data.axis[k].drive;
     if (ri < static_cast<int>(p.roller_axes.size()) && p.roller_axes[ri] == k) {
       for (int c = 0; c < 6; ++c) out[guide_rec(n, ri, c)] = b[c];
       ++ri;
@@ -458,7 +458,9 @@ struct RollerObjective {
 };
 
 // The reactions at one scaled right-hand side: the piece whose inequalities hold, or the solver
-// where rounding leaves none (or the load cannot be balanced).
+// where rounding leaves none (or the load cannot be balanced). This scans the pieces itself
+// rather than calling solve_roller_reactions with a hint: on the FP 4 that made the whole
+// envelope 30 % slower (0.69 -> 1.0 ms), the corners of a box being spread over few pieces.
 RollerVector reactions_at(const RollerSystem& sys, const std::vector<RollerPiece>& pieces, const Vector6& bs,
                           bool& balanced, int& piece) {
   const double tol = 1e-12 * bs.norm();
@@ -694,8 +696,6 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
                     model.axes[k].name, max_boxes));
 }
 
-std::string axis_label(const Axis& a) { return a.name; }
-
 }  // namespace
 
 std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
@@ -704,16 +704,10 @@ std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& a = model.axes[k];
     for (int c = 0; c < 3; ++c)
-      out.push_back({fmt::format("centres.{}.force_N.{}", axis_label(a), xyz[c]),
-                     "N",
-                     QuantityKind::centre_force,
-                     k,
-                     c,
-                     {},
-                     {},
-                     false});
+      out.push_back(
+          {fmt::format("centres.{}.force_N.{}", a.name, xyz[c]), "N", QuantityKind::centre_force, k, c, {}, {}, false});
     for (int c = 0; c < 3; ++c)
-      out.push_back({fmt::format("centres.{}.moment_Nm.{}", axis_label(a), xyz[c]),
+      out.push_back({fmt::format("centres.{}.moment_Nm.{}", a.name, xyz[c]),
                      "N*m",
                      QuantityKind::centre_moment,
                      k,
@@ -725,7 +719,7 @@ std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& a = model.axes[k];
     const bool lin = a.kind == AxisKind::linear;
-    out.push_back({fmt::format("drives.{}.{}", axis_label(a), lin ? "force_N" : "torque_Nm"),
+    out.push_back({fmt::format("drives.{}.{}", a.name, lin ? "force_N" : "torque_Nm"),
                    lin ? "N" : "N*m",
                    QuantityKind::drive,
                    k,
@@ -737,7 +731,7 @@ std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& a = model.axes[k];
     for (size_t i = 0; i < a.rollers.size(); ++i) {
-      out.push_back({fmt::format("rollers.{}.{}.radial_N", axis_label(a), a.rollers[i].name),
+      out.push_back({fmt::format("rollers.{}.{}.radial_N", a.name, a.rollers[i].name),
                      "N",
                      QuantityKind::roller_radial,
                      k,
@@ -746,7 +740,7 @@ std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
                      {},
                      false});
       if (a.rollers[i].has_axial)
-        out.push_back({fmt::format("rollers.{}.{}.axial_N", axis_label(a), a.rollers[i].name),
+        out.push_back({fmt::format("rollers.{}.{}.axial_N", a.name, a.rollers[i].name),
                        "N",
                        QuantityKind::roller_axial,
                        k,
@@ -802,7 +796,7 @@ Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, En
   for (QuantityEnvelope& q : env.quantities) {
     if (q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial) continue;
     const int j = q.kind == QuantityKind::drive
-                      ? drive_rec(p, n, q.axis)
+                      ? drive_rec(n, q.axis)
                       : centre_rec(q.axis, q.index + (q.kind == QuantityKind::centre_moment ? 3 : 0));
     const double tol = options.tolerance * ser.scale[j] + 1e-12;
     for (const double sign : {1.0, -1.0}) {
