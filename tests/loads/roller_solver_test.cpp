@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "gantry/io/scenario.hpp"
@@ -147,33 +148,43 @@ TEST(RollerSolver, OpposedPairCarriesMomentOnLoadedSide) {
 }
 
 // KKT of min |x|^2 s.t. A x = b, x_U >= 0: equilibrium, admissibility, and x = proj(A^T u) for some u
+// One axis along X on the given rollers, carrying a 1 kg body; none when the layout cannot carry
+// every component but the drive's.
+std::optional<Model> axis_on(std::vector<Roller> rollers) {
+  Model m;
+  Axis a;
+  a.name = "A";
+  a.direction = Vector3::UnitX();
+  a.v_max = a.a_max = a.d_max = 1;
+  a.rollers = std::move(rollers);
+  m.axes.push_back(a);
+  Body b;
+  b.name = "b";
+  b.mass = 1;
+  m.bodies.push_back(b);
+  try {
+    finalize_model(m);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  return m;
+}
+
 TEST(RollerSolver, RandomLayoutsSatisfyEquilibriumAndComplementarity) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
   int tested = 0, active_set_cases = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    Model m;
-    Axis a;
-    a.name = "A";
-    a.direction = Vector3::UnitX();
-    a.v_max = a.a_max = a.d_max = 1;
+    std::vector<Roller> rollers;
     const int n = 6 + trial % 7;
     for (int i = 0; i < n; ++i) {
       Vector3 p(U(rng), U(rng), U(rng)), d(U(rng), U(rng), U(rng));
-      a.rollers.push_back(make_roller("R", p, d.normalized(), i % 3 == 0));
-      a.rollers.back().name = "R" + std::to_string(i);
+      rollers.push_back(make_roller("R", p, d.normalized(), i % 3 == 0));
+      rollers.back().name = "R" + std::to_string(i);
     }
-    m.axes.push_back(a);
-    Body b;
-    b.name = "b";
-    b.mass = 1;
-    m.bodies.push_back(b);
-    try {
-      finalize_model(m);
-    } catch (const InputError&) {
-      continue;  // a layout that cannot carry every component
-    }
-    const RollerSystem& s = m.axes[0].guide;
+    const std::optional<Model> m = axis_on(rollers);
+    if (!m) continue;  // a layout that cannot carry every component
+    const RollerSystem& s = m->axes[0].guide;
     Vector6 rhs_b;
     rhs_b << U(rng), U(rng), U(rng), U(rng), U(rng), U(rng);
     rhs_b[0] = 0;  // along the drive
@@ -215,29 +226,17 @@ TEST(RollerSolver, DegenerateLoadsGetTheMinimumNormReactions) {
   std::uniform_real_distribution<double> U(-1, 1);
   int tested = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    Model m;
-    Axis a;
-    a.name = "A";
-    a.direction = Vector3::UnitX();
-    a.v_max = a.a_max = a.d_max = 1;
+    std::vector<Roller> rollers;
     const int n = 6 + trial % 3;
     for (int i = 0; i < n; ++i) {
       // directions across the axis only, so that no roller fights the drive
       Vector3 d(0, U(rng), U(rng));
-      a.rollers.push_back(make_roller("R", {U(rng), U(rng), U(rng)}, d.normalized(), false));
-      a.rollers.back().name = "R" + std::to_string(i);
+      rollers.push_back(make_roller("R", {U(rng), U(rng), U(rng)}, d.normalized(), false));
+      rollers.back().name = "R" + std::to_string(i);
     }
-    m.axes.push_back(a);
-    Body b;
-    b.name = "b";
-    b.mass = 1;
-    m.bodies.push_back(b);
-    try {
-      finalize_model(m);
-    } catch (const InputError&) {
-      continue;
-    }
-    const RollerSystem& s = m.axes[0].guide;
+    const std::optional<Model> m = axis_on(rollers);
+    if (!m) continue;
+    const RollerSystem& s = m->axes[0].guide;
     // a load that two or three rollers balance alone
     Vector6 bs = Vector6::Zero();
     for (int k = 0; k < 2 + trial % 2; ++k) bs += (0.5 + 0.5 * std::abs(U(rng))) * s.A.col(rng() % n);
