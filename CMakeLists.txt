@@ -98,6 +98,11 @@ target_include_directories(gantry_loads PUBLIC
 target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY} PkgConfig::CAIRO PkgConfig::PLPLOT)
 target_include_directories(gantry_loads PRIVATE ${CSV_INCLUDE_DIR})
 target_compile_options(gantry_loads PRIVATE ${GANTRY_WARNINGS})
+# The library never reads errno: without it, sqrt compiles to one instruction with no call on a
+# negative argument, and a sin and a cos of the same angle to one sincos.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(gantry_loads PRIVATE -fno-math-errno)
+endif()
 target_compile_features(gantry_loads PUBLIC cxx_std_20)
 # Eigen's SSE packets on 3-vectors cost more than they save here: half-filled packets and
 # store-to-load forwarding stalls made the kinematics twice as slow (docs/performance.md). Scalar

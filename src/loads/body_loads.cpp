@@ -12,8 +12,8 @@ namespace {
 // reduced to the world origin. A link whose frame cannot turn has no torque term.
 // `one_turn`: a single rotary axis at or inboard of link k turns its frame (about its own fixed
 // direction), so that omega and alpha lie along that direction and R^T leaves them unchanged.
-Wrench rigid_body_load(const Model& model, const Data& data, int k, double mass, const Vector3& com_ref,
-                       const Matrix3& inertia, bool one_turn = false) {
+GANTRY_HOT_INLINE Wrench rigid_body_load(const Model& model, const Data& data, int k, double mass,
+                                         const Vector3& com_ref, const Matrix3& inertia, bool one_turn = false) {
   const Axis& axis = model.axes[k];
   const Vector3 g = model.gravity_W();
   if (!axis.frame_turns) {
@@ -45,7 +45,7 @@ void compute_link_loads(const Model& model, const State& state, Data& data) {
   unchecked::compute_link_loads(model, state, data);
 }
 
-void unchecked::compute_link_loads(const Model& model, const State& state, Data& data) {
+GANTRY_HOT_CLONES void unchecked::compute_link_loads(const Model& model, const State& state, Data& data) {
   int rotary = 0;  // rotary axes at or inboard of k
   for (int k = 0, n = model.n_axes(); k < n; ++k) {
     const Axis& axis = model.axes[k];

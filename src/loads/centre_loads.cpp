@@ -11,7 +11,7 @@ void reduce_loads_to_centres(const Model& model, Data& data) {
   unchecked::reduce_loads_to_centres(model, data);
 }
 
-void unchecked::reduce_loads_to_centres(const Model& model, Data& data) {
+GANTRY_HOT_CLONES void unchecked::reduce_loads_to_centres(const Model& model, Data& data) {
   const int n = model.n_axes();
   const Axis* axes = model.axes.data();
   const Wrench* link_load = data.link_load_W.data();

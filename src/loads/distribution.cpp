@@ -1,17 +1,18 @@
 #include "gantry/loads/distribution.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "gantry/loads/kinematics.hpp"
 #include "gantry/loads/preconditions.hpp"
 #include "gantry/loads/roller_solver.hpp"
-#include "unchecked.hpp"
+#include "roller_warm_start.hpp"
 
 namespace gantry {
 
 namespace {
 
-Vector6 split_drive_load_unchecked(const Model& model, Data& data, int k) {
+GANTRY_HOT_INLINE Vector6 split_drive_load_unchecked(const Model& model, Data& data, int k) {
   const Axis& axis = model.axes[k];
   AxisLoads& out = data.axis[k];
   // everything below is in the carrier frame, where the layout is constant; a carrier that cannot
@@ -50,7 +51,7 @@ Vector6 split_drive_load_unchecked(const Model& model, Data& data, int k) {
   return b;
 }
 
-void distribute_guide_load_unchecked(const Model& model, Data& data, int k, const Vector6& b) {
+GANTRY_HOT_INLINE void distribute_guide_load_unchecked(const Model& model, Data& data, int k, const Vector6& b) {
   const Axis& axis = model.axes[k];
   AxisLoads& out = data.axis[k];
   double radial_sum = 0;
@@ -62,7 +63,8 @@ void distribute_guide_load_unchecked(const Model& model, Data& data, int k, cons
     double x_piece[kMaxRollerUnknowns];
     const double* x = x_piece;
     RollerSolution sol;
-    if (unchecked::solve_in_piece(sys, b, out.roller_piece, x_piece, out.unbalanced)) {
+    const unchecked::ScaledLoad sl = unchecked::scaled_load(sys, b.data());
+    if (unchecked::solve_in_piece(sys, sl, out.roller_piece, x_piece, out.unbalanced)) {
       out.balanced = true;
     } else {
       sol = solve_roller_reactions(sys, b, &out.roller_piece);
@@ -73,9 +75,9 @@ void distribute_guide_load_unchecked(const Model& model, Data& data, int k, cons
     // the unknowns are each roller's radial load, then its axial one where it has one
     // (build_roller_system's order): one pass over the rollers writes them, the lift-off flags and
     // the sum of the radial loads
-    const double scale = 1e-9 * (std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) +
-                                 std::sqrt(b[3] * b[3] + b[4] * b[4] + b[5] * b[5]) / sys.length_scale) +
-                         1e-9;
+    // (a cam follower lifts off where its radial load is below a billionth of the load's size,
+    // sqrt(2) |(F, M / L)|, which bounds |F| + |M| / L and costs no more square roots)
+    const double scale = 1e-9 * (std::numbers::sqrt2 * sl.norm()) + 1e-9;
     RollerLoad* rl = out.rollers.data();
     const Roller* layout = axis.rollers.data();
     for (size_t i = 0; i < n_rollers; ++i) {
@@ -115,7 +117,7 @@ void distribute_loads(const Model& model, Data& data) {
   unchecked::distribute_loads(model, data);
 }
 
-void unchecked::distribute_loads(const Model& model, Data& data) {
+GANTRY_HOT_CLONES void unchecked::distribute_loads(const Model& model, Data& data) {
   for (int k = 0; k < model.n_axes(); ++k)
     distribute_guide_load_unchecked(model, data, k, split_drive_load_unchecked(model, data, k));
 }

@@ -20,6 +20,10 @@ Data::Data(const Model& model)
 void evaluate_loads(const Model& model, const State& state, Data& data) {
   require_state_fits(model, state);
   require_data_fits(model, data);
+  unchecked::evaluate_loads(model, state, data);
+}
+
+void unchecked::evaluate_loads(const Model& model, const State& state, Data& data) {
   unchecked::compute_kinematics(model, state, data);
   unchecked::compute_link_loads(model, state, data);
   unchecked::reduce_loads_to_centres(model, data);

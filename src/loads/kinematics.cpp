@@ -10,8 +10,14 @@ namespace {
 
 // Rotation by q about the unit vector u (Rodrigues' formula), written entry by entry: Eigen's
 // comma initializer costs more than the formula here.
-Matrix3 rotation_about(const Vector3& u, double q) {
-  const double c = std::cos(q), s = std::sin(q), t = 1 - c;
+GANTRY_HOT_INLINE Matrix3 rotation_about(const Vector3& u, double q) {
+  double s, c;
+#if defined(__GNUC__)
+  __builtin_sincos(q, &s, &c);  // one call for both (GCC turned only some sin-cos pairs into it)
+#else
+  s = std::sin(q), c = std::cos(q);
+#endif
+  const double t = 1 - c;
   Matrix3 R;
   R(0, 0) = t * u.x() * u.x() + c, R(0, 1) = t * u.x() * u.y() - s * u.z(), R(0, 2) = t * u.x() * u.z() + s * u.y();
   R(1, 0) = t * u.x() * u.y() + s * u.z(), R(1, 1) = t * u.y() * u.y() + c, R(1, 2) = t * u.y() * u.z() - s * u.x();
@@ -27,7 +33,7 @@ void compute_kinematics(const Model& model, const State& state, Data& data) {
   unchecked::compute_kinematics(model, state, data);
 }
 
-void unchecked::compute_kinematics(const Model& model, const State& state, Data& data) {
+GANTRY_HOT_CLONES void unchecked::compute_kinematics(const Model& model, const State& state, Data& data) {
   Pose pose;  // of the base
   Vector3 omega = Vector3::Zero(), alpha = Vector3::Zero(), v0 = Vector3::Zero(), a0 = Vector3::Zero();
   bool turned = false;  // a rotary axis inboard has turned the frame: pose.R may differ from I

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "unchecked.hpp"
+#include "roller_warm_start.hpp"
 
 namespace gantry {
 namespace {
@@ -74,93 +74,11 @@ RollerVector nonnegative_least_squares(const RollerSystem& s, const Vector6& b, 
   return x;
 }
 
-// what a load leaves that no reactions can produce: exactly the unbalanced part for a spanning
-// piece's (or the bilateral) minimum-norm reactions
-double unbalanced_part(const RollerSystem& s, const double* b) {
-  double sum = 0;
-  for (Eigen::Index r = 0, rows = s.left_null.rows(); r < rows; ++r) {
-    double v = s.left_null(r, 0) * b[0];
-    for (Eigen::Index c = 1; c < 6; ++c) v += s.left_null(r, c) * b[c];
-    sum += v * v;
-  }
-  return std::sqrt(sum);
-}
-double unbalanced_part(const RollerSystem& s, const Vector6& b) { return unbalanced_part(s, b.data()); }
-
-// the load with its moments divided by the layout's lever, so that one tolerance serves all six
-// rows, and its norm. Element by element: copying b_raw whole and dividing its tail in place made
-// the CPU wait for the copy's 16-byte stores to reach the division's 8-byte loads (perf).
-struct ScaledLoad {
-  Vector6 b;
-  double norm;
-};
-ScaledLoad scaled_load(const RollerSystem& s, const Vector6& b_raw) {
-  ScaledLoad out;
-  double* b = out.b.data();
-  const double L = s.length_scale;
-  b[0] = b_raw[0], b[1] = b_raw[1], b[2] = b_raw[2];
-  b[3] = b_raw[3] / L, b[4] = b_raw[4] / L, b[5] = b_raw[5] / L;
-  out.norm = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3] + b[4] * b[4] + b[5] * b[5]);
-  return out;
-}
-
-bool balances(double unbalanced, double b_norm) { return unbalanced <= 1e-9 * b_norm + 1e-12; }
-
-// y = M b for a map in the block layout of RollerPiece::G_blocks (every row of each block, the
-// padding's zeros included), each row summed in column order. Written with two-lane vectors where
-// the compiler has them: it does not vectorise the plain loops by itself here.
-static_assert(kRollerBlock == 4, "block_product is written for blocks of four rows");
-#if defined(__GNUC__)
-using Lanes2 = double __attribute__((vector_size(16)));
-inline Lanes2 lanes(const double* p) {
-  Lanes2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void block_product(const double* m, size_t values, const double* b, double* y) {
-  const Lanes2 b0 = {b[0], b[0]}, b1 = {b[1], b[1]}, b2 = {b[2], b[2]}, b3 = {b[3], b[3]}, b4 = {b[4], b[4]},
-               b5 = {b[5], b[5]};
-  for (const double* end = m + values; m != end; m += 6 * kRollerBlock, y += kRollerBlock) {
-    Lanes2 lo = lanes(m) * b0, hi = lanes(m + 2) * b0;
-    lo += lanes(m + 4) * b1, hi += lanes(m + 6) * b1;
-    lo += lanes(m + 8) * b2, hi += lanes(m + 10) * b2;
-    lo += lanes(m + 12) * b3, hi += lanes(m + 14) * b3;
-    lo += lanes(m + 16) * b4, hi += lanes(m + 18) * b4;
-    lo += lanes(m + 20) * b5, hi += lanes(m + 22) * b5;
-    std::memcpy(y, &lo, sizeof lo);
-    std::memcpy(y + 2, &hi, sizeof hi);
-  }
-}
-#else
-inline void block_product(const double* m, size_t values, const double* b, double* y) {
-  for (const double* end = m + values; m != end; m += 6 * kRollerBlock, y += kRollerBlock)
-    for (int r = 0; r < kRollerBlock; ++r) {
-      double acc = m[r] * b[0];
-      for (int c = 1; c < 6; ++c) acc += m[c * kRollerBlock + r] * b[c];
-      y[r] = acc;
-    }
-}
-#endif
-
-// The reactions of one piece at b (scaled, |b| = b_norm), when its inequalities hold there and
-// the load balances. Only a piece that spans what A spans has its multipliers checked, so only
-// such a piece proves optimality; a narrower one can balance b without being the minimum-norm
-// solution.
-bool piece_solution(const RollerSystem& s, const RollerPiece& pc, const double* b, double tol, bool balanced,
-                    double* x) {
-  if (!pc.spans || !balanced) return false;
-  // G's rows are unit vectors: one tolerance on b's scale serves them all (padding rows read 0)
-  double y[kMaxRollerUnknowns + kRollerBlock];
-  const Eigen::Index m = pc.G.rows();
-  block_product(pc.G_blocks.data(), pc.G_blocks.size(), b, y);
-  for (Eigen::Index g = 0; g < m; ++g)
-    if (y[g] < -tol) return false;
-  const Eigen::Index n = pc.X.rows();
-  block_product(pc.X_blocks.data(), pc.X_blocks.size(), b, y);
-  const char* uni = s.unilateral.data();
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = uni[i] ? std::max(y[i], 0.0) : y[i];
-  return true;
-}
+double unbalanced_part(const RollerSystem& s, const Vector6& b) { return unchecked::unbalanced_part(s, b.data()); }
+using unchecked::balances;
+using unchecked::piece_solution;
+using unchecked::scaled_load;
+using unchecked::ScaledLoad;
 
 bool piece_solution(const RollerSystem& s, const RollerPiece& pc, const Vector6& b, double tol, bool balanced,
                     RollerVector& x) {
@@ -236,18 +154,10 @@ double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
 
 }  // namespace
 
-bool unchecked::solve_in_piece(const RollerSystem& s, const Vector6& b_raw, int piece, double* x, double& unbalanced) {
-  if (piece < 0 || piece >= static_cast<int>(s.pieces.size())) return false;
-  // as solve_roller_reactions: scaled load, its unbalanced part, then the piece's inequalities
-  const ScaledLoad sl = scaled_load(s, b_raw);
-  unbalanced = unbalanced_part(s, sl.b.data());
-  return piece_solution(s, s.pieces[piece], sl.b.data(), 1e-12 * sl.norm, balances(unbalanced, sl.norm), x);
-}
-
 RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw, int* piece_hint) {
-  const ScaledLoad sl = scaled_load(s, b_raw);
-  const Vector6& b = sl.b;
-  const double b_norm = sl.norm;
+  const ScaledLoad sl = scaled_load(s, b_raw.data());
+  const Vector6 b = Eigen::Map<const Vector6>(sl.b);
+  const double b_norm = sl.norm();
   const double tol = 1e-12 * (b_norm + 1e-300);
   RollerSolution out;
   const int n = static_cast<int>(s.A.cols());
@@ -265,6 +175,7 @@ RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_ra
   // in the same one), proven by its inequalities like any other
   if (hint >= 0 && hint < static_cast<int>(s.pieces.size())) {
     out.x.resize(n);
+    // (out.x's storage holds kMaxRollerUnknowns values, whole blocks for piece_solution)
     if (piece_solution(s, s.pieces[hint], b.data(), 1e-12 * b_norm, out.balanced, out.x.data())) return out;
   }
   hint = -1;

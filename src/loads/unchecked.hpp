@@ -5,17 +5,34 @@
 #include "gantry/loads/data.hpp"
 #include "gantry/model/state.hpp"
 
+// The hot functions of one evaluation are compiled twice, for the baseline x86-64 and for
+// x86-64-v3 (AVX2, FMA), and the loader picks the one the CPU runs (GCC's target_clones, an ifunc
+// on glibc). The build keeps no -march flag, so the library still runs on any x86-64; where the
+// CPU has AVX2 the roller maps' block products take four rows per instruction instead of two, and
+// the three-operand encoding drops most register copies. Results may differ from the baseline
+// clone's in the last bits (FMA rounds once). Other compilers and targets get one plain version.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__)
+#define GANTRY_HOT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define GANTRY_HOT_CLONES
+#endif
+// for the helpers of those functions, so that each clone gets its own copy of them
+#if defined(__GNUC__)
+#define GANTRY_HOT_INLINE [[gnu::always_inline]] inline
+#else
+#define GANTRY_HOT_INLINE inline
+#endif
+
 namespace gantry::unchecked {
+
+// evaluate_loads without its checks, for a caller that made data for the model and knows the
+// state to be sized and finite (compute_load_history)
+void evaluate_loads(const Model& model, const State& state, Data& data);
 
 void compute_kinematics(const Model& model, const State& state, Data& data);
 void compute_link_loads(const Model& model, const State& state, Data& data);
 void reduce_loads_to_centres(const Model& model, Data& data);
 void distribute_loads(const Model& model, Data& data);
-
-// The warm start of solve_roller_reactions alone: whether its piece `piece` holds at b_raw (it
-// balances and its inequalities hold), and if so its reactions in x (system.A.cols() values) and
-// the load's unbalanced part, as solve_roller_reactions would return them.
-bool solve_in_piece(const RollerSystem& system, const Vector6& b_raw, int piece, double* x, double& unbalanced);
 
 // the helpers of gantry/loads/kinematics.hpp, for indices the caller knows to be in range
 inline const Pose& carrier_pose(const Model& model, const Data& data, int k) {

@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 
 namespace gantry {
 namespace {
@@ -50,6 +51,7 @@ void build_roller_system(Axis& axis) {
   double lever = 0;
   for (const Roller& r : axis.rollers) lever = std::max(lever, r.p_OR.norm());
   s.length_scale = lever > 0 ? lever : 1.0;
+  s.inv_length_scale = 1 / s.length_scale;
   int n = 0;
   for (const Roller& r : axis.rollers) n += r.has_axial ? 2 : 1;
   s.A.resize(6, n);
@@ -69,6 +71,8 @@ void build_roller_system(Axis& axis) {
     add(i, r.p_OR, r.radial, false, !r.bilateral);
     if (r.has_axial) add(i, r.p_OR, r.axial, true, false);
   }
+  s.floor_blocks.assign(static_cast<size_t>((n + kRollerBlock - 1) / kRollerBlock * kRollerBlock), 0.0);
+  for (int i = 0; i < n; ++i) s.floor_blocks[i] = s.unilateral[i] ? 0.0 : -std::numeric_limits<double>::infinity();
   if (n > 0) {
     const Eigen::CompleteOrthogonalDecomposition<RollerMatrix> cod(s.A);
     s.A_pinv = cod.pseudoInverse();

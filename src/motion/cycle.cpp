@@ -11,7 +11,9 @@
 #include <sys/mman.h>
 #endif
 
+#include "../loads/unchecked.hpp"
 #include "gantry/loads/evaluate.hpp"
+#include "gantry/loads/preconditions.hpp"
 
 namespace gantry {
 
@@ -246,13 +248,21 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
     const double t = std::clamp(h.t[i], 0.0, plan.duration);
     while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
     state_in_step(plan.steps[step], n, t, s);
-    evaluate_loads(model, s, data);
+    // data was made for the model and s is sized for it: of evaluate_loads' checks only the
+    // state's finiteness is left, done here as the state is copied out (a profile of a huge
+    // distance could overflow)
     double* q = &h.q[i * n];
     double* v = &h.v[i * n];
     double* a = &h.a[i * n];
-    double* friction = &h.friction[i * n];
+    double poison = 0;  // stays 0 unless a value is infinite or NaN (0 * inf is NaN)
     for (size_t k = 0; k < n; ++k) {
       q[k] = s.q[k], v[k] = s.v[k], a[k] = s.a[k];
+      poison += 0 * s.q[k] + 0 * s.v[k] + 0 * s.a[k];
+    }
+    if (poison != 0) require_state_fits(model, s);  // throws, naming the axis
+    unchecked::evaluate_loads(model, s, data);
+    double* friction = &h.friction[i * n];
+    for (size_t k = 0; k < n; ++k) {
       friction[k] = data.axis[k].friction_N;
       tipped[k] |= static_cast<char>(!data.axis[k].balanced);
     }
