@@ -7,10 +7,10 @@ namespace gantry {
 
 Data::Data(const Model& model)
     : link_pose_W(model.axes.size()),
-      omega_W(model.axes.size()),
-      alpha_W(model.axes.size()),
-      v0_W(model.axes.size()),
-      a0_W(model.axes.size()),
+      omega_W(model.axes.size(), Vector3::Zero()),
+      alpha_W(model.axes.size(), Vector3::Zero()),
+      v0_W(model.axes.size(), Vector3::Zero()),
+      a0_W(model.axes.size(), Vector3::Zero()),
       link_load_W(model.axes.size()),
       axis(model.axes.size()) {
   GANTRY_THROW_UNLESS(model.finalized, "the model must be finalized (finalize_model) before it is evaluated");

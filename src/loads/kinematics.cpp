@@ -84,9 +84,14 @@ GANTRY_HOT_CLONES void unchecked::compute_kinematics(const Model& model, const S
         pose.R = pose.R * R;
       }
     }
-    data.link_pose_W[k] = pose;
-    data.omega_W[k] = omega;
-    data.alpha_W[k] = alpha;
+    if (axis.frame_turns) {
+      data.link_pose_W[k] = pose;
+      data.omega_W[k] = omega;
+      data.alpha_W[k] = alpha;
+    } else {
+      // R = I and omega = alpha = 0 for good: Data's constructor wrote them
+      data.link_pose_W[k].p = pose.p;
+    }
     data.v0_W[k] = v0;
     data.a0_W[k] = a0;
   }

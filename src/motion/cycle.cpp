@@ -72,25 +72,16 @@ void require_plan_fits(const Model& model, const CyclePlan& plan) {
 }
 
 // As the envelope does (warn_questionable there), over the cycle's samples: drives whose load
-// changes sign, cam followers that carry nothing at some instant.
-void warn_questionable(const Model& model, LoadHistory& h) {
-  const size_t nq = h.quantities.size(), ns = h.t.size();
+// changes sign, cam followers that carry nothing at some instant. least and highest: each
+// quantity's least value and the greatest of 0 and its values, over the samples.
+void warn_questionable(const Model& model, LoadHistory& h, const std::vector<double>& least,
+                       const std::vector<double>& highest) {
+  const size_t nq = h.quantities.size();
   std::vector<std::string> lifting(model.axes.size());
-  // every quantity's extremes in one pass over the samples, row by row: a pass per quantity
-  // would read the whole history (42 MB for 100 000 FP 4 samples) once for each
-  std::vector<double> lowest(nq, 0.0), highest(nq, 0.0), least(nq, std::numeric_limits<double>::infinity());
-  for (size_t i = 0; i < ns; ++i) {
-    const double* row = &h.values[i * nq];
-    for (size_t j = 0; j < nq; ++j) {
-      lowest[j] = std::min(lowest[j], row[j]);
-      highest[j] = std::max(highest[j], row[j]);
-      least[j] = std::min(least[j], row[j]);
-    }
-  }
   for (size_t j = 0; j < nq; ++j) {
     const QuantityEnvelope& q = h.quantities[j];
     if (q.kind != QuantityKind::drive && q.kind != QuantityKind::roller_radial) continue;
-    const double lo = lowest[j], hi = highest[j];
+    const double lo = std::min(0.0, least[j]), hi = highest[j];
     const double scale = std::max(hi, -lo);
     if (q.kind == QuantityKind::drive && hi > 1e-9 * scale && lo < -1e-9 * scale)
       h.warnings.push_back(
@@ -204,15 +195,15 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
   h.t.resize(ns);
   for (long i = 0; i <= steps; ++i) h.t[static_cast<size_t>(i)] = static_cast<double>(i) * dt;
   if (tail) h.t.back() = plan.duration;
-  // the per-axis series are sized (and zeroed) once; the quantities, the largest, are appended a
-  // sample at a time so that their memory is written only once
-  for (std::vector<double>* series : {&h.q, &h.v, &h.a, &h.friction}) {
-    reserve_large(*series, ns * n);
-    series->resize(ns * n);
-  }
+  // every series is appended a sample at a time, so that its memory is written only once (not
+  // zeroed first)
+  for (std::vector<double>* series : {&h.q, &h.v, &h.a, &h.friction}) reserve_large(*series, ns * n);
   h.payload.resize(ns);
   reserve_large(h.values, ns * nq);
   std::vector<double> row(nq);
+  // each quantity's extremes for warn_questionable, kept as the rows are made (in cache) rather
+  // than by a second pass over the whole history (42 MB for 100 000 FP 4 samples)
+  std::vector<double> least(nq, std::numeric_limits<double>::infinity()), highest(nq, 0.0);
   State s = State::rest(model);
   Data data(model);
   // where each quantity lies in data (quantity_value's switch, resolved once: data's buffers do
@@ -251,26 +242,27 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
     // data was made for the model and s is sized for it: of evaluate_loads' checks only the
     // state's finiteness is left, done here as the state is copied out (a profile of a huge
     // distance could overflow)
-    double* q = &h.q[i * n];
-    double* v = &h.v[i * n];
-    double* a = &h.a[i * n];
     double poison = 0;  // stays 0 unless a value is infinite or NaN (0 * inf is NaN)
     for (size_t k = 0; k < n; ++k) {
-      q[k] = s.q[k], v[k] = s.v[k], a[k] = s.a[k];
+      h.q.push_back(s.q[k]), h.v.push_back(s.v[k]), h.a.push_back(s.a[k]);
       poison += 0 * s.q[k] + 0 * s.v[k] + 0 * s.a[k];
     }
     if (poison != 0) require_state_fits(model, s);  // throws, naming the axis
     unchecked::evaluate_loads(model, s, data);
-    double* friction = &h.friction[i * n];
     for (size_t k = 0; k < n; ++k) {
-      friction[k] = data.axis[k].friction_N;
+      h.friction.push_back(data.axis[k].friction_N);
       tipped[k] |= static_cast<char>(!data.axis[k].balanced);
     }
     h.payload[i] = s.payload;
-    for (size_t j = 0; j < nq; ++j) row[j] = *source[j];
+    for (size_t j = 0; j < nq; ++j) {
+      const double value = *source[j];
+      row[j] = value;
+      least[j] = value < least[j] ? value : least[j];
+      highest[j] = value > highest[j] ? value : highest[j];
+    }
     h.values.insert(h.values.end(), row.begin(), row.end());
   }
-  warn_questionable(model, h);
+  warn_questionable(model, h, least, highest);
   for (size_t k = 0; k < n; ++k)
     if (tipped[k])
       h.warnings.push_back(

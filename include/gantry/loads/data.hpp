@@ -33,7 +33,8 @@ struct AxisLoads {
 };
 
 struct Data {
-  // written by compute_kinematics
+  // written by compute_kinematics; for a link that cannot turn (no rotary axis at or inboard of
+  // it) R = I and omega = alpha = 0 are written once, by the constructor, and kept
   std::vector<Pose> link_pose_W;  // pose of each axis' moving element (n_axes)
   std::vector<Vector3> omega_W;   // angular velocity of each link [rad/s] (n_axes)
   std::vector<Vector3> alpha_W;   // angular acceleration of each link [rad/s^2] (n_axes)
