@@ -135,20 +135,32 @@ BENCHMARK(BM_SweepFp4)->Unit(benchmark::kMillisecond);
 
 // ---- cycle histories ----
 
-void run_history(benchmark::State& st, const Model& model, long samples) {
+// A history made afresh each time (`reuse` false: fresh memory, whose first touch costs a page
+// fault per page) or into one LoadHistory kept across iterations (its memory reused).
+void run_history(benchmark::State& st, const Model& model, long samples, bool reuse = false) {
   const CyclePlan plan = plan_cycle(model);
   const double rate = static_cast<double>(samples - 1) / plan.duration;
   long done = 0;
+  LoadHistory kept;
   for (auto _ : st) {
-    LoadHistory h = compute_load_history(model, plan, rate);
-    done += static_cast<long>(h.t.size());
-    benchmark::DoNotOptimize(h.values.data());
+    if (reuse) {
+      compute_load_history(model, plan, rate, kept);
+      done += static_cast<long>(kept.t.size());
+      benchmark::DoNotOptimize(kept.values.data());
+    } else {
+      LoadHistory h = compute_load_history(model, plan, rate);
+      done += static_cast<long>(h.t.size());
+      benchmark::DoNotOptimize(h.values.data());
+    }
   }
   st.SetItemsProcessed(done);
 }
 
 void BM_CycleHistoryFp4(benchmark::State& st) { run_history(st, load_reference(), st.range(0)); }
 BENCHMARK(BM_CycleHistoryFp4)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void BM_CycleHistoryReuseFp4(benchmark::State& st) { run_history(st, load_reference(), st.range(0), true); }
+BENCHMARK(BM_CycleHistoryReuseFp4)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 // A chain of n axes: X, Y, Z linear, each on eight cam followers (opposed pairs at two stations
 // in both directions across the axis), then rotary axes about Z, X, Z; two bodies per axis; a

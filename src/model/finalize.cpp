@@ -54,6 +54,7 @@ void build_roller_system(Axis& axis) {
   s.inv_length_scale = 1 / s.length_scale;
   int n = 0;
   for (const Roller& r : axis.rollers) n += r.has_axial ? 2 : 1;
+  s.every_roller_axial = n == 2 * static_cast<int>(axis.rollers.size());
   s.A.resize(6, n);
   int col = 0;
   auto add = [&](int roller, const Vector3& p, const Vector3& dir, bool axial, bool unilateral) {

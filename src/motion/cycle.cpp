@@ -129,6 +129,7 @@ namespace {
 // (or off Linux) nothing changes.
 template <class T>
 void reserve_large(std::vector<T>& v, size_t n) {
+  if (v.capacity() >= n) return;  // memory of an earlier history, touched already
   v.reserve(n);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
@@ -136,6 +137,19 @@ void reserve_large(std::vector<T>& v, size_t n) {
   const std::uintptr_t end = begin + n * sizeof(T), first = (begin + huge - 1) & ~(huge - 1);
   if (end > first + huge) madvise(reinterpret_cast<void*>(first), (end - first) & ~(huge - 1), MADV_HUGEPAGE);
 #endif
+}
+
+// row[j] = *source[j] for the nq quantities, and their running extremes. Two loops on unaliased
+// pointers: the gather, then the extremes, which the compiler vectorises (one loop doing both
+// reloaded the pointers after every store, at about 11 instructions a quantity).
+GANTRY_HOT_CLONES void gather_row(const double* const* __restrict source, size_t nq, double* __restrict row,
+                                  double* __restrict least, double* __restrict highest) {
+#pragma GCC unroll 4
+  for (size_t j = 0; j < nq; ++j) row[j] = *source[j];
+  for (size_t j = 0; j < nq; ++j) {
+    least[j] = row[j] < least[j] ? row[j] : least[j];
+    highest[j] = row[j] > highest[j] ? row[j] : highest[j];
+  }
 }
 
 }  // namespace
@@ -182,9 +196,18 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
 }
 
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz) {
+  LoadHistory h;
+  compute_load_history(model, plan, rate_Hz, h);
+  return h;
+}
+
+void compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz, LoadHistory& h) {
   GANTRY_THROW_UNLESS(std::isfinite(rate_Hz) && rate_Hz > 0, "the sampling rate must be positive");
   require_plan_fits(model, plan);
-  LoadHistory h;
+  // emptied, not freed: a history made again in the same object reuses its memory
+  for (std::vector<double>* series : {&h.t, &h.q, &h.v, &h.a, &h.friction, &h.values}) series->clear();
+  h.payload.clear();
+  h.warnings.clear();
   h.quantities = envelope_quantities(model);
   const size_t n = model.axes.size(), nq = h.quantities.size();
   const double dt = 1 / rate_Hz;
@@ -195,12 +218,14 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
   h.t.resize(ns);
   for (long i = 0; i <= steps; ++i) h.t[static_cast<size_t>(i)] = static_cast<double>(i) * dt;
   if (tail) h.t.back() = plan.duration;
-  // every series is appended a sample at a time, so that its memory is written only once (not
-  // zeroed first)
-  for (std::vector<double>* series : {&h.q, &h.v, &h.a, &h.friction}) reserve_large(*series, ns * n);
+  // the per-axis series are sized (and zeroed) once; the quantities, the largest by far, are
+  // appended a sample at a time so that their memory is written only once
+  for (std::vector<double>* series : {&h.q, &h.v, &h.a, &h.friction}) {
+    reserve_large(*series, ns * n);
+    series->resize(ns * n);
+  }
   h.payload.resize(ns);
   reserve_large(h.values, ns * nq);
-  std::vector<double> row(nq);
   // each quantity's extremes for warn_questionable, kept as the rows are made (in cache) rather
   // than by a second pass over the whole history (42 MB for 100 000 FP 4 samples)
   std::vector<double> least(nq, std::numeric_limits<double>::infinity()), highest(nq, 0.0);
@@ -242,25 +267,26 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
     // data was made for the model and s is sized for it: of evaluate_loads' checks only the
     // state's finiteness is left, done here as the state is copied out (a profile of a huge
     // distance could overflow)
+    double* q = &h.q[i * n];
+    double* v = &h.v[i * n];
+    double* a = &h.a[i * n];
     double poison = 0;  // stays 0 unless a value is infinite or NaN (0 * inf is NaN)
     for (size_t k = 0; k < n; ++k) {
-      h.q.push_back(s.q[k]), h.v.push_back(s.v[k]), h.a.push_back(s.a[k]);
+      q[k] = s.q[k], v[k] = s.v[k], a[k] = s.a[k];
       poison += 0 * s.q[k] + 0 * s.v[k] + 0 * s.a[k];
     }
     if (poison != 0) require_state_fits(model, s);  // throws, naming the axis
     unchecked::evaluate_loads(model, s, data);
+    double* friction = &h.friction[i * n];
     for (size_t k = 0; k < n; ++k) {
-      h.friction.push_back(data.axis[k].friction_N);
+      friction[k] = data.axis[k].friction_N;
       tipped[k] |= static_cast<char>(!data.axis[k].balanced);
     }
     h.payload[i] = s.payload;
-    for (size_t j = 0; j < nq; ++j) {
-      const double value = *source[j];
-      row[j] = value;
-      least[j] = value < least[j] ? value : least[j];
-      highest[j] = value > highest[j] ? value : highest[j];
-    }
-    h.values.insert(h.values.end(), row.begin(), row.end());
+    // the row is zeroed by resize, in the cache lines that the gather then fills, rather than
+    // copied from a buffer
+    h.values.resize(h.values.size() + nq);
+    gather_row(source.data(), nq, &h.values[i * nq], least.data(), highest.data());
   }
   warn_questionable(model, h, least, highest);
   for (size_t k = 0; k < n; ++k)
@@ -269,7 +295,6 @@ LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, doub
           fmt::format("the rollers of axis '{}' cannot hold the load somewhere in the cycle (the "
                       "member tips): their loads there are not valid",
                       model.axes[k].name));
-  return h;
 }
 
 }  // namespace gantry

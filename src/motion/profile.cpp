@@ -109,19 +109,6 @@ Profile1D::Profile1D(double distance, double cruise_velocity, double cruise_time
   duration_ = t;
 }
 
-MotionSample Profile1D::sample(double t) const {
-  if (t <= 0) return {};
-  if (t >= duration_) return {distance_, 0, 0};
-  // Searching from the second segment makes the predecessor always valid; a NaN t finds no later
-  // start and lands in the last segment, which then propagates the NaN.
-  const auto it = std::upper_bound(segments_.begin() + 1, segments_.begin() + n_segments_, t,
-                                   [](double time, const Segment& s) { return time < s.t0; });
-  const Segment& s = *(it - 1);
-  const double tau = t - s.t0;
-  return {s.p0 + tau * (s.v0 + tau * (0.5 * s.a0 + tau * (s.jerk / 6))), s.v0 + tau * (s.a0 + 0.5 * tau * s.jerk),
-          s.a0 + tau * s.jerk};
-}
-
 Profile1D plan_time_optimal(double distance, const MotionLimits& limits) {
   check_limits(limits);
   check_distance(distance);

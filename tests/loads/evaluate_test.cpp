@@ -145,6 +145,47 @@ TEST_F(ReferenceModel, EveryRollerSetIsInEquilibriumInEverySenseCase) {
   }
 }
 
+// A vertical slide on four cam followers pressing along X and two bilateral carriages along Y
+// that also take an axial load along X: the rollers' unknowns are not (radial, axial) pairs
+// throughout, which distribute_loads reads back by another path than the FP 4's.
+TEST(Evaluate, MixedRollerLayoutIsInEquilibrium) {
+  Model m = vertical_slide(40);
+  Axis& z = m.axes[0];
+  for (const double height : {-0.2, 0.2})
+    for (const double side : {1.0, -1.0}) {
+      Roller r;
+      r.name = "C" + std::to_string(z.rollers.size());
+      r.p_OR = {side * 0.05, 0, height};
+      r.radial = {-side, 0, 0};  // pressing towards the slide
+      z.rollers.push_back(r);
+    }
+  for (const double height : {-0.2, 0.2}) {
+    Roller r;
+    r.name = "K" + std::to_string(z.rollers.size());
+    r.p_OR = {0.05, 0.04, height};
+    r.radial = Vector3::UnitY();
+    r.has_axial = true;
+    r.axial = Vector3::UnitX();
+    r.bilateral = true;
+    z.rollers.push_back(r);
+  }
+  finalize_model(m);
+  ASSERT_FALSE(m.axes[0].guide.every_roller_axial);
+  Data d(m);
+  for (const double a : {-2.0, 0.0, 2.0}) {
+    State s = State::rest(m);
+    s.a[0] = a;
+    evaluate_loads(m, s, d);
+    ASSERT_TRUE(d.axis[0].balanced);
+    expect_equilibrium(m, d);
+    for (size_t i = 0; i < 4; ++i) {
+      EXPECT_GE(d.axis[0].rollers[i].radial_N, 0) << i;  // a cam follower only pushes
+      EXPECT_EQ(d.axis[0].rollers[i].axial_N, 0) << i;   // and has no axial load
+      EXPECT_EQ(d.axis[0].rollers[i].lift_off, d.axis[0].rollers[i].radial_N <= 1e-6) << i;
+    }
+  }
+}
+
 TEST_F(ReferenceModel, ResultantIsInvariantUnderChangeOfReductionPoint) {
   Model moved = model;
   const Vector3 shift(0.25, -0.4, 0.1);

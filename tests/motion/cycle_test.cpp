@@ -3,9 +3,8 @@
 // histories.
 #include "gantry/motion/cycle.hpp"
 
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -94,6 +93,26 @@ TEST(Cycle, HistoryAtKnownStates) {
   EXPECT_NEAR(h.values[k * nq + drive_z], 235 * (9.81 - 2.5), 1e-9);
   // positions recorded with the state
   EXPECT_NEAR(h.q[i * model.n_axes() + 2], 1.2 - 0.5 * 2.5 * 0.01, 1e-12);
+}
+
+// A history made into a LoadHistory that held another one is the fresh history, to the bit.
+TEST(Cycle, HistoryIntoAUsedWorkspaceEqualsAFreshOne) {
+  const Model model = load_reference();
+  const CyclePlan plan = plan_cycle(model);
+  LoadHistory kept;
+  compute_load_history(model, plan, 1000, kept);  // longer than the one that follows
+  compute_load_history(model, plan, 250, kept);
+  const LoadHistory fresh = compute_load_history(model, plan, 250);
+  EXPECT_EQ(kept.t, fresh.t);
+  EXPECT_EQ(kept.q, fresh.q);
+  EXPECT_EQ(kept.v, fresh.v);
+  EXPECT_EQ(kept.a, fresh.a);
+  EXPECT_EQ(kept.payload, fresh.payload);
+  EXPECT_EQ(kept.friction, fresh.friction);
+  EXPECT_EQ(kept.values, fresh.values);
+  EXPECT_EQ(kept.warnings, fresh.warnings);
+  ASSERT_EQ(kept.quantities.size(), fresh.quantities.size());
+  EXPECT_FALSE(fresh.warnings.empty());  // the FP 4's cycle lifts rollers off: warnings compared
 }
 
 TEST(Cycle, SCurveAndIndependentAxesFromAFile) {
@@ -190,8 +209,10 @@ TEST(Cycle, WarnsOfReversingDrivesAndLiftOff) {
   size_t jx = 0;
   while (h.quantities[jx].name != "drives.X.force_N") ++jx;
   double lo = 0, hi = 0;
-  for (size_t i = 0; i < h.t.size(); ++i) lo = std::min(lo, h.values[i * nq + jx]), hi = std::max(hi, h.values[i * nq + jx]);
-  EXPECT_TRUE(warned(fmt::format("drives.X.force_N: the drive reverses during the cycle ({:.1f} to {:.1f} N)", lo, hi)));
+  for (size_t i = 0; i < h.t.size(); ++i)
+    lo = std::min(lo, h.values[i * nq + jx]), hi = std::max(hi, h.values[i * nq + jx]);
+  EXPECT_TRUE(
+      warned(fmt::format("drives.X.force_N: the drive reverses during the cycle ({:.1f} to {:.1f} N)", lo, hi)));
 }
 
 TEST(Cycle, NoCycleIsAPreconditionError) {

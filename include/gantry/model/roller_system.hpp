@@ -54,8 +54,9 @@ struct RollerSystem {
   std::vector<char> is_axial;    // unknown is the roller's axial load
   std::vector<char> unilateral;  // unknown must be >= 0 (a cam follower's radial load)
   bool any_unilateral = false;
-  double length_scale = 1;      // typical lever of the layout [m], balances forces and moments
-  double inv_length_scale = 1;  // 1 / length_scale
+  bool every_roller_axial = false;  // each roller has both unknowns: x = (radial, axial) per roller
+  double length_scale = 1;          // typical lever of the layout [m], balances forces and moments
+  double inv_length_scale = 1;      // 1 / length_scale
   // per unknown, padded with zeros to whole blocks of kRollerBlock: the least value its reaction
   // may take, 0 for a cam follower's radial load and -infinity for the others, so that a piece's
   // reactions are clamped block by block as its map is applied

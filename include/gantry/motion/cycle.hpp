@@ -59,5 +59,10 @@ struct LoadHistory {
 };
 // Throws PreconditionError for a rate that is not positive and finite, or a plan of another model.
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz);
+// The same into `history`, whose contents are replaced and whose memory is kept: a caller making
+// many histories (cycles compared, rates tried) reuses one workspace, as it reuses a Data for
+// evaluations, and skips the first touch of fresh memory (a page fault per 4 kB page, costly on a
+// VM). On an exception `history` is left empty or partly written.
+void compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz, LoadHistory& history);
 
 }  // namespace gantry

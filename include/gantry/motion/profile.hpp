@@ -30,8 +30,21 @@ class Profile1D {
   double peak_velocity() const { return peak_velocity_; }  // signed, largest |v| reached
 
   // t is clamped to [0, duration]: before 0 at rest at 0, after the end at rest at distance().
-  // A NaN t gives a NaN sample rather than a plausible-looking state.
-  MotionSample sample(double t) const;
+  // A NaN t gives a NaN sample rather than a plausible-looking state. Inline: a history samples
+  // every axis at every instant.
+  MotionSample sample(double t) const {
+    if (t <= 0) return {};
+    if (t >= duration_) return {distance_, 0, 0};
+    // the last segment that starts at or before t, by a forward scan of the few segments (from the
+    // second, so that the predecessor is always valid); a NaN t passes every start and lands in
+    // the last segment, which then propagates the NaN
+    int i = 1;
+    while (i < n_segments_ && !(t < segments_[i].t0)) ++i;
+    const Segment& s = segments_[i - 1];
+    const double tau = t - s.t0;
+    return {s.p0 + tau * (s.v0 + tau * (0.5 * s.a0 + tau * (s.jerk / 6))), s.v0 + tau * (s.a0 + 0.5 * tau * s.jerk),
+            s.a0 + tau * s.jerk};
+  }
 
   // Number of constant-jerk pieces (1 for a move of zero distance), at most kMaxSegments.
   int segment_count() const { return n_segments_; }
