@@ -80,14 +80,21 @@ GANTRY_HOT_INLINE Lanes4 block_rows(const double* m, Lanes4 b0, Lanes4 b1, Lanes
   return acc;
 }
 
+// b's six elements, each over four lanes, made once for both products of a piece
+struct Splat6 {
+  Lanes4 b0, b1, b2, b3, b4, b5;
+};
+GANTRY_HOT_INLINE Splat6 splat6(const double* b) {
+  return {splat(b[0]), splat(b[1]), splat(b[2]), splat(b[3]), splat(b[4]), splat(b[5])};
+}
+
 // whether every row y of M b holds y >= -tol, tested as y >= 0 or y^2 <= tol_sq = tol^2 (no
 // square root): a piece's inequalities, four at a time (the padding rows read 0, which holds)
-GANTRY_HOT_INLINE bool block_rows_hold(const double* m, size_t values, const double* b, double tol_sq) {
-  const Lanes4 b0 = splat(b[0]), b1 = splat(b[1]), b2 = splat(b[2]), b3 = splat(b[3]), b4 = splat(b[4]),
-               b5 = splat(b[5]), limit = splat(tol_sq), zero = splat(0.0);
+GANTRY_HOT_INLINE bool block_rows_hold(const double* m, size_t values, const Splat6& b, double tol_sq) {
+  const Lanes4 limit = splat(tol_sq), zero = splat(0.0);
   Mask4 below = {0, 0, 0, 0};
   for (const double* end = m + values; m != end; m += 6 * kRollerBlock) {
-    const Lanes4 y = block_rows(m, b0, b1, b2, b3, b4, b5);
+    const Lanes4 y = block_rows(m, b.b0, b.b1, b.b2, b.b3, b.b4, b.b5);
     below |= (y < zero) & (y * y > limit);
   }
   return (below[0] | below[1] | below[2] | below[3]) == 0;
@@ -96,11 +103,9 @@ GANTRY_HOT_INLINE bool block_rows_hold(const double* m, size_t values, const dou
 // y = max(M b, floor) block by block (y and floor hold whole blocks): a piece's reactions with
 // the cam followers' radial loads clamped at zero. `v < f ? f : v` keeps a NaN, as
 // std::max(v, 0.0) does.
-GANTRY_HOT_INLINE void block_apply(const double* m, size_t values, const double* b, const double* floor, double* y) {
-  const Lanes4 b0 = splat(b[0]), b1 = splat(b[1]), b2 = splat(b[2]), b3 = splat(b[3]), b4 = splat(b[4]),
-               b5 = splat(b[5]);
+GANTRY_HOT_INLINE void block_apply(const double* m, size_t values, const Splat6& b, const double* floor, double* y) {
   for (const double* end = m + values; m != end; m += 6 * kRollerBlock, y += kRollerBlock, floor += kRollerBlock) {
-    const Lanes4 r = block_rows(m, b0, b1, b2, b3, b4, b5), f = lanes(floor);
+    const Lanes4 r = block_rows(m, b.b0, b.b1, b.b2, b.b3, b.b4, b.b5), f = lanes(floor);
     const Lanes4 clamped = r < f ? f : r;
     std::memcpy(y, &clamped, sizeof clamped);
   }
@@ -134,9 +139,14 @@ inline void block_apply(const double* m, size_t values, const double* b, const d
 GANTRY_HOT_INLINE bool piece_solution_sq(const RollerSystem& s, const RollerPiece& pc, const double* b, double tol_sq,
                                          bool balanced, double* x) {
   if (!pc.spans || !balanced) return false;
+#if defined(__GNUC__)
+  const Splat6 bs = splat6(b);
+#else
+  const double* bs = b;
+#endif
   // G's rows are unit vectors: one tolerance on b's scale serves them all
-  if (!block_rows_hold(pc.G_blocks.data(), pc.G_blocks.size(), b, tol_sq)) return false;
-  block_apply(pc.X_blocks.data(), pc.X_blocks.size(), b, s.floor_blocks.data(), x);
+  if (!block_rows_hold(pc.G_blocks.data(), pc.G_blocks.size(), bs, tol_sq)) return false;
+  block_apply(pc.X_blocks.data(), pc.X_blocks.size(), bs, s.floor_blocks.data(), x);
   return true;
 }
 GANTRY_HOT_INLINE bool piece_solution(const RollerSystem& s, const RollerPiece& pc, const double* b, double tol,
