@@ -103,6 +103,12 @@ target_compile_options(gantry_loads PRIVATE ${GANTRY_WARNINGS})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(gantry_loads PRIVATE -fno-math-errno)
 endif()
+# The hot steps of an evaluation are compiled for x86-64 and x86-64-v3 and picked at load time
+# (src/loads/unchecked.hpp); OFF keeps the baseline version only.
+option(GANTRY_HOT_CLONES "compile the evaluation's hot steps for x86-64-v3 too, picked at load time" ON)
+if(NOT GANTRY_HOT_CLONES)
+  target_compile_definitions(gantry_loads PRIVATE GANTRY_NO_HOT_CLONES)
+endif()
 target_compile_features(gantry_loads PUBLIC cxx_std_20)
 # Eigen's SSE packets on 3-vectors cost more than they save here: half-filled packets and
 # store-to-load forwarding stalls made the kinematics twice as slow (docs/performance.md). Scalar

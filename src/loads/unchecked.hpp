@@ -10,8 +10,10 @@
 // on glibc). The build keeps no -march flag, so the library still runs on any x86-64; where the
 // CPU has AVX2 the roller maps' block products take four rows per instruction instead of two, and
 // the three-operand encoding drops most register copies. Results may differ from the baseline
-// clone's in the last bits (FMA rounds once). Other compilers and targets get one plain version.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__)
+// clone's in the last bits (FMA rounds once). Other compilers and targets get one plain version,
+// as does a build configured with -DGANTRY_HOT_CLONES=OFF (to measure the baseline alone).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__) && \
+    !defined(GANTRY_NO_HOT_CLONES)
 #define GANTRY_HOT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define GANTRY_HOT_CLONES
