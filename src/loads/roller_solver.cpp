@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <cmath>
-#include <cstring>
 
 #include "roller_warm_start.hpp"
 

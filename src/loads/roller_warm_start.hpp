@@ -53,8 +53,8 @@ inline bool balances(double unbalanced, double b_norm) { return unbalanced <= 1e
 // Products M b for a map in the block layout of RollerPiece::G_blocks (every row of each block,
 // the padding's zeros included), each row summed in column order. Written with four-lane vectors
 // where the compiler has them (it does not vectorise the plain loops by itself here): one AVX
-// register per block in the x86-64-v3 clones, two SSE2 halves in the baseline ones. The six
-// broadcasts of b are locals, not an array, so that they stay in registers.
+// register per block in the x86-64-v3 clones, two SSE2 halves in the baseline ones. b's six
+// broadcasts are made once per piece (Splat6) and passed by value, so that they stay in registers.
 static_assert(kRollerBlock == 4, "the block products are written for blocks of four rows");
 #if defined(__GNUC__)
 // the helpers below are always inlined, so their four-lane values never cross a call (the
