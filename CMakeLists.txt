@@ -67,6 +67,7 @@ add_library(gantry_loads
   src/loads/roller_solver.cpp
   src/loads/distribution.cpp
   src/loads/evaluate.cpp
+  src/loads/evaluate_x4.cpp
   src/loads/preconditions.cpp
   src/loads/paper_method.cpp
   src/loads/paper_input.cpp

@@ -12,11 +12,7 @@ namespace {
 // comma initializer costs more than the formula here.
 GANTRY_HOT_INLINE Matrix3 rotation_about(const Vector3& u, double q) {
   double s, c;
-#if defined(__GNUC__) && !defined(__clang__)
-  __builtin_sincos(q, &s, &c);  // one call for both (GCC turned only some sin-cos pairs into it)
-#else
-  s = std::sin(q), c = std::cos(q);
-#endif
+  unchecked::sin_cos(q, s, c);
   const double t = 1 - c;
   Matrix3 R;
   R(0, 0) = t * u.x() * u.x() + c, R(0, 1) = t * u.x() * u.y() - s * u.z(), R(0, 2) = t * u.x() * u.z() + s * u.y();

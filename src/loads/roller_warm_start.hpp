@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "gantry/model/roller_system.hpp"
+#include "lanes4.hpp"
 #include "unchecked.hpp"
 
 namespace gantry::unchecked {
@@ -56,19 +57,7 @@ inline bool balances(double unbalanced, double b_norm) { return unbalanced <= 1e
 // register per block in the x86-64-v3 clones, two SSE2 halves in the baseline ones. b's six
 // broadcasts are made once per piece (Splat6) and passed by value, so that they stay in registers.
 static_assert(kRollerBlock == 4, "the block products are written for blocks of four rows");
-#if defined(__GNUC__)
-// the helpers below are always inlined, so their four-lane values never cross a call (the
-// warning is about the ABI of such calls in the baseline clones; GCC reports it at the end of the
-// including file, so it stays off there)
-#pragma GCC diagnostic ignored "-Wpsabi"
-using Lanes4 = double __attribute__((vector_size(32)));
-using Mask4 = long __attribute__((vector_size(32)));
-GANTRY_HOT_INLINE Lanes4 lanes(const double* p) {
-  Lanes4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-GANTRY_HOT_INLINE Lanes4 splat(double x) { return Lanes4{x, x, x, x}; }
+#if defined(GANTRY_HAS_LANES4)
 // the four rows of M b of the block at m, from b's six elements splat over four lanes
 GANTRY_HOT_INLINE Lanes4 block_rows(const double* m, Lanes4 b0, Lanes4 b1, Lanes4 b2, Lanes4 b3, Lanes4 b4, Lanes4 b5) {
   Lanes4 acc = lanes(m) * b0;
@@ -139,7 +128,7 @@ inline void block_apply(const double* m, size_t values, const double* b, const d
 GANTRY_HOT_INLINE bool piece_solution_sq(const RollerSystem& s, const RollerPiece& pc, const double* b, double tol_sq,
                                          bool balanced, double* x) {
   if (!pc.spans || !balanced) return false;
-#if defined(__GNUC__)
+#if defined(GANTRY_HAS_LANES4)
   const Splat6 bs = splat6(b);
 #else
   const double* bs = b;

@@ -25,7 +25,19 @@
 #define GANTRY_HOT_INLINE inline
 #endif
 
+#include <cmath>
+
 namespace gantry::unchecked {
+
+// sin q and cos q from one call where the compiler has one (GCC turned only some sin-cos pairs
+// into it by itself)
+GANTRY_HOT_INLINE void sin_cos(double q, double& s, double& c) {
+#if defined(__GNUC__) && !defined(__clang__)
+  __builtin_sincos(q, &s, &c);
+#else
+  s = std::sin(q), c = std::cos(q);
+#endif
+}
 
 // evaluate_loads without its checks, for a caller that made data for the model and knows the
 // state to be sized and finite (compute_load_history)

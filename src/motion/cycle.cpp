@@ -11,6 +11,7 @@
 #include <sys/mman.h>
 #endif
 
+#include "../loads/evaluate_x4.hpp"
 #include "../loads/unchecked.hpp"
 #include "gantry/loads/evaluate.hpp"
 #include "gantry/loads/preconditions.hpp"
@@ -152,6 +153,27 @@ GANTRY_HOT_CLONES void gather_row(const double* const* __restrict source, size_t
   }
 }
 
+#if defined(GANTRY_HAS_LANES4)
+const double* lane0(const unchecked::Lanes4& v) { return reinterpret_cast<const double*>(&v); }
+
+// a quantity's least value and the greatest of 0 and its values, a lane per sample
+struct Extremes4 {
+  unchecked::Lanes4 least, highest;
+};
+// gather_row for four samples: rows[l * nq + j] = lane l of *source[j], and the running extremes
+// kept per lane (merged once the history is made)
+GANTRY_HOT_CLONES void scatter_rows(const double* const* __restrict source, size_t nq, double* __restrict rows,
+                                    Extremes4* __restrict extremes) {
+  for (size_t j = 0; j < nq; ++j) {
+    const unchecked::Lanes4 v = unchecked::lanes(source[j]);
+    rows[j] = v[0], rows[nq + j] = v[1], rows[2 * nq + j] = v[2], rows[3 * nq + j] = v[3];
+    Extremes4& e = extremes[j];
+    e.least = v < e.least ? v : e.least;
+    e.highest = v > e.highest ? v : e.highest;
+  }
+}
+#endif
+
 }  // namespace
 
 void cycle_state_at(const Model& model, const CyclePlan& plan, double t, State& s) {
@@ -257,13 +279,14 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     }
   }
   std::vector<char> tipped(n, 0);
-  // the samples in time order: the step of each is the last one started, found by walking on
-  // rather than searching (as cycle_state_at would, clamped to the cycle)
+  // the state of sample i, recorded in the history (q, v, a, payload): the step of each is the
+  // last one started, found by walking on rather than searching (as cycle_state_at would,
+  // clamped to the cycle)
   size_t step = 0;
-  for (size_t i = 0; i < ns; ++i) {
+  const auto sample_state = [&](size_t i, State& st) {
     const double t = std::clamp(h.t[i], 0.0, plan.duration);
     while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
-    state_in_step(plan.steps[step], n, t, s);
+    state_in_step(plan.steps[step], n, t, st);
     // data was made for the model and s is sized for it: of evaluate_loads' checks only the
     // state's finiteness is left, done here as the state is copied out (a profile of a huge
     // distance could overflow)
@@ -272,21 +295,96 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     double* a = &h.a[i * n];
     double poison = 0;  // stays 0 unless a value is infinite or NaN (0 * inf is NaN)
     for (size_t k = 0; k < n; ++k) {
-      q[k] = s.q[k], v[k] = s.v[k], a[k] = s.a[k];
-      poison += 0 * s.q[k] + 0 * s.v[k] + 0 * s.a[k];
+      q[k] = st.q[k], v[k] = st.v[k], a[k] = st.a[k];
+      poison += 0 * st.q[k] + 0 * st.v[k] + 0 * st.a[k];
     }
-    if (poison != 0) require_state_fits(model, s);  // throws, naming the axis
-    unchecked::evaluate_loads(model, s, data);
+    if (poison != 0) require_state_fits(model, st);  // throws, naming the axis
+    h.payload[i] = st.payload;
+  };
+  // the loads of sample i, one evaluation
+  const auto evaluate_one = [&](size_t i, const State& st) {
+    unchecked::evaluate_loads(model, st, data);
     double* friction = &h.friction[i * n];
     for (size_t k = 0; k < n; ++k) {
       friction[k] = data.axis[k].friction_N;
       tipped[k] |= static_cast<char>(!data.axis[k].balanced);
     }
-    h.payload[i] = s.payload;
     // the row is zeroed by resize, in the cache lines that the gather then fills, rather than
     // copied from a buffer
     h.values.resize(h.values.size() + nq);
     gather_row(source.data(), nq, &h.values[i * nq], least.data(), highest.data());
+  };
+#if defined(GANTRY_HAS_LANES4)
+  // Four samples at a time where they share the payload (all but those around a pick or a
+  // place): evaluate_loads_x4, a lane per sample, about twice as fast per sample. The rollers'
+  // warm start passes between the two evaluations, so that each tries the piece of the sample
+  // before it, as one evaluation after another would.
+  unchecked::DataX4 data4(model);
+  // (the first lane of each quantity's value: a pointer to Lanes4 would lose its alignment as a
+  // template argument)
+  std::vector<const double*> source4(nq);
+  for (size_t j = 0; j < nq; ++j) {
+    const QuantityEnvelope& q = h.quantities[j];
+    const unchecked::AxisLoadsX4& a = data4.axis[static_cast<size_t>(q.axis)];
+    const auto r = static_cast<size_t>(q.index);
+    switch (q.kind) {
+      case QuantityKind::centre_force:
+        source4[j] = lane0(a.centre[r]);
+        break;
+      case QuantityKind::centre_moment:
+        source4[j] = lane0(a.centre[3 + r]);
+        break;
+      case QuantityKind::drive:
+        source4[j] = lane0(a.drive);
+        break;
+      case QuantityKind::roller_radial:
+        source4[j] = lane0(a.rollers[r].radial_N);
+        break;
+      case QuantityKind::roller_axial:
+        source4[j] = lane0(a.rollers[r].axial_N);
+        break;
+    }
+  }
+  std::vector<Extremes4> extremes4(
+      nq, Extremes4{unchecked::splat(std::numeric_limits<double>::infinity()), unchecked::splat(0)});
+  State four[4] = {s, s, s, s};
+  size_t i = 0;
+  for (; i + 4 <= ns; i += 4) {
+    for (size_t l = 0; l < 4; ++l) sample_state(i + l, four[l]);
+    const bool payload = four[0].payload;
+    if (four[1].payload != payload || four[2].payload != payload || four[3].payload != payload) {
+      for (size_t l = 0; l < 4; ++l) evaluate_one(i + l, four[l]);
+      continue;
+    }
+    for (size_t k = 0; k < n; ++k) {
+      unchecked::AxisStateX4& st = data4.state[k];
+      st.q = unchecked::Lanes4{four[0].q[k], four[1].q[k], four[2].q[k], four[3].q[k]};
+      st.v = unchecked::Lanes4{four[0].v[k], four[1].v[k], four[2].v[k], four[3].v[k]};
+      st.a = unchecked::Lanes4{four[0].a[k], four[1].a[k], four[2].a[k], four[3].a[k]};
+      data4.axis[k].roller_piece = data.axis[k].roller_piece;
+    }
+    data4.payload = payload;
+    unchecked::evaluate_loads_x4(model, data4);
+    for (size_t k = 0; k < n; ++k) {
+      const unchecked::AxisLoadsX4& a = data4.axis[k];
+      data.axis[k].roller_piece = a.roller_piece;
+      tipped[k] |= static_cast<char>(!a.balanced);
+      for (size_t l = 0; l < 4; ++l) h.friction[(i + l) * n + k] = a.friction_N[l];
+    }
+    h.values.resize(h.values.size() + 4 * nq);
+    scatter_rows(source4.data(), nq, &h.values[i * nq], extremes4.data());
+  }
+  for (size_t j = 0; j < nq; ++j)
+    for (int l = 0; l < 4; ++l) {
+      least[j] = std::min(least[j], extremes4[j].least[l]);
+      highest[j] = std::max(highest[j], extremes4[j].highest[l]);
+    }
+#else
+  size_t i = 0;
+#endif
+  for (; i < ns; ++i) {
+    sample_state(i, s);
+    evaluate_one(i, s);
   }
   warn_questionable(model, h, least, highest);
   for (size_t k = 0; k < n; ++k)

@@ -10,7 +10,9 @@
 #include <cmath>
 
 #include "gantry/io/scenario.hpp"
+#include "gantry/loads/envelope.hpp"
 #include "gantry/loads/evaluate.hpp"
+#include "support/random_model.hpp"
 
 namespace gantry {
 namespace {
@@ -113,6 +115,82 @@ TEST(Cycle, HistoryIntoAUsedWorkspaceEqualsAFreshOne) {
   EXPECT_EQ(kept.warnings, fresh.warnings);
   ASSERT_EQ(kept.quantities.size(), fresh.quantities.size());
   EXPECT_FALSE(fresh.warnings.empty());  // the FP 4's cycle lifts rollers off: warnings compared
+}
+
+// Every sample of a history against evaluate_loads at the state the history recorded, with a
+// fresh Data each time (no warm start): the history evaluates four samples at once where they
+// share the payload, and one at a time elsewhere, and both must give evaluate_loads' loads.
+// Returns the number of payload changes in the history: the callers make them happen, so that
+// some groups of four straddle a pick or a place, and choose rates that leave fewer than four
+// samples at the end.
+size_t expect_history_matches_evaluations(const Model& model, double rate_Hz, const std::string& what) {
+  const CyclePlan plan = plan_cycle(model);
+  const LoadHistory h = compute_load_history(model, plan, rate_Hz);
+  const size_t n = model.axes.size(), nq = h.quantities.size();
+  EXPECT_EQ(h.values.size(), h.t.size() * nq) << what;
+  if (h.values.size() != h.t.size() * nq) return 0;
+  State s = State::rest(model);
+  size_t payload_changes = 0;
+  for (size_t i = 0; i < h.t.size(); ++i) {
+    for (size_t k = 0; k < n; ++k) s.q[k] = h.q[i * n + k], s.v[k] = h.v[i * n + k], s.a[k] = h.a[i * n + k];
+    s.payload = h.payload[i];
+    payload_changes += i > 0 && h.payload[i] != h.payload[i - 1];
+    Data data(model);
+    evaluate_loads(model, s, data);
+    double scale = 1;
+    for (const QuantityEnvelope& q : h.quantities) scale = std::max(scale, std::abs(quantity_value(q, data)));
+    bool equal = true;
+    for (size_t j = 0; j < nq; ++j) {
+      EXPECT_NEAR(h.values[i * nq + j], quantity_value(h.quantities[j], data), 1e-9 * scale)
+          << what << ": " << h.quantities[j].name << " at sample " << i << " of " << h.t.size();
+      equal &= std::abs(h.values[i * nq + j] - quantity_value(h.quantities[j], data)) <= 1e-9 * scale;
+    }
+    for (size_t k = 0; k < n; ++k) {
+      EXPECT_NEAR(h.friction[i * n + k], data.axis[k].friction_N, 1e-9 * scale) << what << ": axis " << k;
+      equal &= std::abs(h.friction[i * n + k] - data.axis[k].friction_N) <= 1e-9 * scale;
+    }
+    if (!equal) return payload_changes;  // one sample's report is enough
+  }
+  return payload_changes;
+}
+
+TEST(Cycle, HistoryEqualsEvaluationsOfItsStatesOnTheFp4) {
+  const Model model = load_reference();
+  // 1 kHz, and a rate whose sample count is not a multiple of four (the FP 4 picks and places
+  // once per cycle)
+  EXPECT_EQ(expect_history_matches_evaluations(model, 1000, "FP 4 at 1 kHz"), 2u);
+  EXPECT_EQ(expect_history_matches_evaluations(model, 997, "FP 4 at 997 Hz"), 2u);
+}
+
+TEST(Cycle, HistoryEqualsEvaluationsOfItsStatesOnRandomChains) {
+  test_support::Random r(20261218);
+  size_t payload_changes = 0;
+  for (int scenario = 0; scenario < 40; ++scenario) {
+    Model model = test_support::random_model(r);
+    const size_t n = model.axes.size();
+    Cycle c;
+    c.profile = r.chance(0.5) ? ProfileKind::trapezoid : ProfileKind::s_curve;
+    c.sync = r.chance(0.5) ? AxisSync::together : AxisSync::independent;
+    c.start_payload = r.chance(0.5);
+    for (const Axis& a : model.axes) {
+      c.start.push_back(r.uniform(a.range_min, a.range_max));
+      c.jerk.push_back(10 * a.a_max);
+    }
+    for (int m = r.integer(2, 4); m > 0; --m) {
+      CycleMove mv;
+      for (const Axis& a : model.axes)
+        mv.to.push_back(r.chance(0.7) ? std::optional(r.uniform(a.range_min, a.range_max)) : std::nullopt);
+      mv.v_max.assign(n, 0.0);
+      mv.a_max.assign(n, 0.0);
+      mv.dwell = r.chance(0.5) ? r.uniform(0, 0.2) : 0.0;
+      mv.payload = m % 2 == 0 ? PayloadEvent::pick : PayloadEvent::place;
+      c.moves.push_back(mv);
+    }
+    model.cycle = c;
+    payload_changes += expect_history_matches_evaluations(model, r.uniform(150, 400),
+                                                          fmt::format("random chain {} ({} axes)", scenario, n));
+  }
+  EXPECT_GT(payload_changes, 40u);  // most cycles pick and place
 }
 
 TEST(Cycle, SCurveAndIndependentAxesFromAFile) {
