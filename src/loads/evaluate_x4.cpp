@@ -96,12 +96,11 @@ GANTRY_HOT_INLINE void kinematics(const Model& model, DataX4& d) {
   }
 }
 
-// body_loads.cpp's rigid_body_load: gravity, d'Alembert force and torque of a lumped body,
-// reduced to the world origin
+// body_loads.cpp's rigid_body_load: gravity (g, splat) and the d'Alembert force and torque of a
+// lumped body, reduced to the world origin
 GANTRY_HOT_INLINE void rigid_body_load(const Model& model, const DataX4& d, int k, const LumpedBody& body,
-                                       bool one_turn, V3x4& force, V3x4& moment) {
+                                       bool one_turn, const V3x4& g, V3x4& force, V3x4& moment) {
   const Axis& axis = model.axes[k];
-  const V3x4 g = splat3(model.gravity_W());
   const Lanes4 mass = splat(body.mass);
   if (!axis.frame_turns) {
     const V3x4 c = d.p[k] + splat3(body.com);
@@ -126,13 +125,14 @@ GANTRY_HOT_INLINE void rigid_body_load(const Model& model, const DataX4& d, int 
 
 // compute_link_loads (body_loads.cpp)
 GANTRY_HOT_INLINE void link_loads(const Model& model, DataX4& d) {
+  const V3x4 g = splat3(model.gravity_W());
   int rotary = 0;
   for (int k = 0, n = model.n_axes(); k < n; ++k) {
     const Axis& axis = model.axes[k];
     rotary += axis.kind == AxisKind::rotary;
     const LumpedBody& body = d.payload ? axis.carried_all : axis.carried;
     if (body.mass > 0)
-      rigid_body_load(model, d, k, body, rotary == 1, d.link_force[k], d.link_moment[k]);
+      rigid_body_load(model, d, k, body, rotary == 1, g, d.link_force[k], d.link_moment[k]);
     else
       d.link_force[k] = d.link_moment[k] = zero3();
   }
