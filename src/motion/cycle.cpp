@@ -287,7 +287,7 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     const double t = std::clamp(h.t[i], 0.0, plan.duration);
     while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
     state_in_step(plan.steps[step], n, t, st);
-    // data was made for the model and s is sized for it: of evaluate_loads' checks only the
+    // data was made for the model and st is sized for it: of evaluate_loads' checks only the
     // state's finiteness is left, done here as the state is copied out (a profile of a huge
     // distance could overflow)
     double* q = &h.q[i * n];
