@@ -198,7 +198,7 @@ GANTRY_HOT_INLINE bool roller_reactions(const RollerSystem& sys, const Lanes4* r
           Lanes4 y = m[0] * sb[0];
           for (int c = 1; c < 6; ++c) y += m[c] * sb[c];
           const Lanes4 f = splat(sys.floor_blocks[u]);
-          x[u] = y < f ? f : y;
+          x[u] = y < f ? f : y;  // keeps a NaN, as std::max(y, 0.0)
         }
         return true;
       }
@@ -271,6 +271,18 @@ GANTRY_HOT_INLINE void distribute(const Model& model, DataX4& d, int k) {
 }
 
 }  // namespace
+
+bool evaluate_x4_pays_off() {
+#if defined(GANTRY_HOT_CLONES_ON)
+  // the test of the ifunc resolver that picks the x86-64-v3 clones
+  static const bool wide = __builtin_cpu_supports("x86-64-v3");
+  return wide;
+#elif defined(__clang__)
+  return true;
+#else
+  return false;
+#endif
+}
 
 GANTRY_HOT_CLONES void evaluate_loads_x4(const Model& model, DataX4& data) {
   kinematics(model, data);

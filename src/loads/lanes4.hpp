@@ -33,8 +33,11 @@ GANTRY_HOT_INLINE Lanes4 lanes(const double* p) {
 GANTRY_HOT_INLINE Lanes4 splat(double x) { return Lanes4{x, x, x, x}; }
 GANTRY_HOT_INLINE bool any_lane(Mask4 m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
 GANTRY_HOT_INLINE bool every_lane(Mask4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
-// |x| lane by lane (the sign bit cleared, as std::abs)
-GANTRY_HOT_INLINE Lanes4 abs_lanes(Lanes4 x) { return x < splat(0.0) ? -x : x; }
+// |x| lane by lane: the sign bit cleared, as std::abs does
+GANTRY_HOT_INLINE Lanes4 abs_lanes(Lanes4 x) {
+  constexpr long magnitude = 0x7fffffffffffffffL;
+  return reinterpret_cast<Lanes4>(reinterpret_cast<Mask4>(x) & Mask4{magnitude, magnitude, magnitude, magnitude});
+}
 
 // a 3-vector in each lane
 struct V3x4 {

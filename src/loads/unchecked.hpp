@@ -15,6 +15,7 @@
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__gnu_linux__) && \
     !defined(GANTRY_NO_HOT_CLONES)
 #define GANTRY_HOT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define GANTRY_HOT_CLONES_ON 1
 #else
 #define GANTRY_HOT_CLONES
 #endif

@@ -316,7 +316,8 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
   };
 #if defined(GANTRY_HAS_LANES4)
   // Four samples at a time where they share the payload (all but those around a pick or a
-  // place): evaluate_loads_x4, a lane per sample, about twice as fast per sample. The rollers'
+  // place): evaluate_loads_x4, a lane per sample, about twice as fast per sample where it pays
+  // off at all (evaluate_x4_pays_off). The rollers'
   // warm start passes between the two evaluations, so that each tries the piece of the sample
   // before it, as one evaluation after another would.
   unchecked::DataX4 data4(model);
@@ -348,8 +349,9 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
   std::vector<Extremes4> extremes4(
       nq, Extremes4{unchecked::splat(std::numeric_limits<double>::infinity()), unchecked::splat(0)});
   State four[4] = {s, s, s, s};
+  const bool by_four = unchecked::evaluate_x4_pays_off();
   size_t i = 0;
-  for (; i + 4 <= ns; i += 4) {
+  for (; by_four && i + 4 <= ns; i += 4) {
     for (size_t l = 0; l < 4; ++l) sample_state(i + l, four[l]);
     const bool payload = four[0].payload;
     if (four[1].payload != payload || four[2].payload != payload || four[3].payload != payload) {
