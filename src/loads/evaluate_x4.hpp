@@ -61,8 +61,8 @@ void evaluate_loads_x4(const Model& model, DataX4& data);
 // registers (the x86-64-v3 clone is the one that runs), or with clang, whose baseline code keeps
 // them in pairs of SSE registers. GCC's baseline code moves lanes through memory (a scalar splat
 // over four lanes, a comparison) and is slower than one sample at a time: about 2 M FP 4
-// samples/s against 3.4 (docs/performance.md). So a build with -DGANTRY_HOT_CLONES=OFF, or a CPU without
-// AVX2, keeps histories on evaluate_loads.
+// samples/s against 3.4 (docs/performance.md). So a build with -DGANTRY_HOT_CLONES=OFF, or a
+// CPU without AVX2, keeps histories on evaluate_loads.
 bool evaluate_x4_pays_off();
 
 }  // namespace gantry::unchecked

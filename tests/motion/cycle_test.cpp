@@ -141,9 +141,10 @@ size_t expect_history_matches_evaluations(const Model& model, double rate_Hz, co
     for (const QuantityEnvelope& q : h.quantities) scale = std::max(scale, std::abs(quantity_value(q, data)));
     bool equal = true;
     for (size_t j = 0; j < nq; ++j) {
-      EXPECT_NEAR(h.values[i * nq + j], quantity_value(h.quantities[j], data), 1e-9 * scale)
+      const double expected = quantity_value(h.quantities[j], data);
+      EXPECT_NEAR(h.values[i * nq + j], expected, 1e-9 * scale)
           << what << ": " << h.quantities[j].name << " at sample " << i << " of " << h.t.size();
-      equal &= std::abs(h.values[i * nq + j] - quantity_value(h.quantities[j], data)) <= 1e-9 * scale;
+      equal &= std::abs(h.values[i * nq + j] - expected) <= 1e-9 * scale;
     }
     for (size_t k = 0; k < n; ++k) {
       EXPECT_NEAR(h.friction[i * n + k], data.axis[k].friction_N, 1e-9 * scale) << what << ": axis " << k;
@@ -156,8 +157,8 @@ size_t expect_history_matches_evaluations(const Model& model, double rate_Hz, co
 
 TEST(Cycle, HistoryEqualsEvaluationsOfItsStatesOnTheFp4) {
   const Model model = load_reference();
-  // 1 kHz, and a rate whose sample count is not a multiple of four (the FP 4 picks and places
-  // once per cycle)
+  // two rates, 10 941 and 10 909 samples: each leaves one sample after the last group of four
+  // (the FP 4 picks and places once per cycle)
   EXPECT_EQ(expect_history_matches_evaluations(model, 1000, "FP 4 at 1 kHz"), 2u);
   EXPECT_EQ(expect_history_matches_evaluations(model, 997, "FP 4 at 997 Hz"), 2u);
 }
