@@ -13,12 +13,14 @@ set_tests_properties(example_pick_place_cycle PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME example_fp4_envelope COMMAND gantry envelope)
 set_tests_properties(example_fp4_envelope PROPERTIES PASS_REGULAR_EXPRESSION
                      "centres\\.X\\.moment_Nm\\.z +N\\*m +-3238\\.1 +3238\\.1")
-# the sizing library on the FP 4's axis 2 (Y): IKO CF 20 rollers, then the catalog search
+# the sizing library on the FP 4's axis 2 (Y): IKO CF 20 rollers, then the catalog search; the
+# smallest train that reaches Y's 2 m/s (ILL-P120-10's 4500 rpm input limit through the m4 z20
+# pinion: 4500 / 60 * pi * 84.88 mm / 10 = 2.000 m/s)
 add_executable(size_fp4_axis size_fp4_axis.cpp)
 target_link_libraries(size_fp4_axis PRIVATE gantry::loads)
 add_test(NAME example_size_fp4_axis COMMAND size_fp4_axis ${PROJECT_SOURCE_DIR}/catalogs Y)
 set_tests_properties(example_size_fp4_axis PROPERTIES PASS_REGULAR_EXPRESSION
-                     "T5 +pass.*#1 SGMSH-20AA \\+ ILL-P90-10 \\+ ILL-M2-Z25")
+                     "T5 +pass.*#1 SGMSH-40AA \\+ ILL-P120-10 \\+ ILL-M4-Z20, margin \\+0\\.0% \\(motor\\.v_max_reachable\\)")
 # gantry size on the sized pick-and-place module: Y's named train passes, Z's is searched
 add_test(NAME example_sized_pick_place COMMAND gantry size ${CMAKE_CURRENT_SOURCE_DIR}/sized_pick_place.toml)
 set_tests_properties(example_sized_pick_place PROPERTIES PASS_REGULAR_EXPRESSION

@@ -113,6 +113,11 @@ std::string sizing_table(const Model& model, const RobotSizing& r) {
                          shown(c.value), c.limit > 0 ? shown(c.limit) : "-", c.unit,
                          c.limit > 0 ? percent(c.margin) : "-", u ? fmt::format("{:.0f}%", 100 * *u) : "-",
                          c.pass ? "" : "FAIL");
+        // a check that fails with no value to compare says why, and where: gantry loads reproduces it
+        if (!c.pass && !(c.limit > 0)) {
+          s += "      " + c.note + "\n";
+          if (c.governing) s += "      at: gantry loads " + loads_arguments(model, *c.governing) + "\n";
+        }
       }
     if (!a.candidates.empty()) {
       s += "  candidates (smallest rated motor torque first, then margin):\n";

@@ -569,6 +569,7 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
   std::vector<double> ub(nu), lb(nu);
   long boxes = 0;
   bool tipped = false;
+  State tip_state;
   const auto point_state = [&](const std::vector<double>& tt, const std::vector<double>& theta) {
     std::vector<double> x = vertex_x(p, 0);
     for (int i = 0; i < nr; ++i) {
@@ -604,7 +605,11 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
       bool balanced = true;
       int piece = -1;
       const RollerVector x = reactions_at(sys, pieces, corner[c], balanced, piece);
-      tipped |= !balanced;
+      if (!balanced && !tipped) {
+        for (int i = 0; i < nr; ++i) t[i] = (c >> i) & 1 ? b.t1[i] : b.t0[i];
+        tip_state = point_state(t, tc);
+        tipped = true;
+      }
       if (piece0 == -2) piece0 = piece;
       one_piece &= piece >= 0 && piece == piece0;
       for (int u = 0; u < nu; ++u) {
@@ -684,6 +689,8 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
     stack.push_back(right);
   }
   env.boxes += boxes;
+  if (tipped && std::none_of(env.tips.begin(), env.tips.end(), [&](const TipCase& c) { return c.axis == k; }))
+    env.tips.push_back({k, tip_state});
   if (tipped)
     env.warnings.push_back(
         fmt::format("the rollers of axis '{}' cannot balance the load in some configurations (the "
@@ -867,6 +874,7 @@ Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, En
                       q.name, gap, q.min.bound, q.max.bound));
   }
   warn_questionable(model, env);
+  std::sort(env.tips.begin(), env.tips.end(), [](const TipCase& a, const TipCase& b) { return a.axis < b.axis; });
   // warnings once each
   std::sort(env.warnings.begin(), env.warnings.end());
   env.warnings.erase(std::unique(env.warnings.begin(), env.warnings.end()), env.warnings.end());
@@ -912,6 +920,10 @@ Envelope sweep_envelope(const Model& model, const SweepOptions& options) {
         if (f > q.max.value) q.max = {f, f, s};
         if (f < q.min.value) q.min = {f, f, s};
       }
+      for (int k = 0; k < n; ++k)
+        if (!data.axis[k].balanced &&
+            std::none_of(env.tips.begin(), env.tips.end(), [&](const TipCase& t) { return t.axis == k; }))
+          env.tips.push_back({k, s});
       int d = 0;
       while (d < 3 * n && ++idx[d] == dims(d).size()) idx[d++] = 0;
       if (d == 3 * n) break;

@@ -217,6 +217,31 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
   return s;
 }
 
+namespace {
+
+// A tip found in a group of four names the group's first sample; the lanes are evaluated one by
+// one (in a fresh workspace, without a warm start) to name the sample that tips.
+void refine_tip_samples(const Model& model, LoadHistory& h, const std::vector<char>& in_group) {
+  const size_t n = model.axes.size();
+  for (size_t k = 0; k < n; ++k) {
+    if (!in_group[k]) continue;
+    Data data(model);
+    State s = State::rest(model);
+    const auto first = static_cast<size_t>(h.tip_sample[k]);
+    for (size_t i = first; i < first + 4 && i < h.t.size(); ++i) {
+      for (size_t j = 0; j < n; ++j) s.q[j] = h.q[i * n + j], s.v[j] = h.v[i * n + j], s.a[j] = h.a[i * n + j];
+      s.payload = h.payload[i] != 0;
+      evaluate_loads(model, s, data);
+      if (!data.axis[k].balanced) {
+        h.tip_sample[k] = static_cast<long>(i);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz) {
   LoadHistory h;
   compute_load_history(model, plan, rate_Hz, h);
@@ -278,7 +303,10 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
         break;
     }
   }
-  std::vector<char> tipped(n, 0);
+  // the first sample at which each axis' rollers cannot hold the load; a group of four records
+  // its first sample, refined to the lane below
+  h.tip_sample.assign(n, -1);
+  std::vector<char> tip_in_group(n, 0);
   // the state of sample i, recorded in the history (q, v, a, payload): the step of each is the
   // last one started, found by walking on rather than searching (as cycle_state_at would,
   // clamped to the cycle)
@@ -307,7 +335,7 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     double* friction = &h.friction[i * n];
     for (size_t k = 0; k < n; ++k) {
       friction[k] = data.axis[k].friction_N;
-      tipped[k] |= static_cast<char>(!data.axis[k].balanced);
+      if (!data.axis[k].balanced && h.tip_sample[k] < 0) h.tip_sample[k] = static_cast<long>(i);
     }
     // the row is zeroed by resize, in the cache lines that the gather then fills, rather than
     // copied from a buffer
@@ -370,7 +398,7 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     for (size_t k = 0; k < n; ++k) {
       const unchecked::AxisLoadsX4& a = data4.axis[k];
       data.axis[k].roller_piece = a.roller_piece;
-      tipped[k] |= static_cast<char>(!a.balanced);
+      if (!a.balanced && h.tip_sample[k] < 0) h.tip_sample[k] = static_cast<long>(i), tip_in_group[k] = 1;
       for (size_t l = 0; l < 4; ++l) h.friction[(i + l) * n + k] = a.friction_N[l];
     }
     h.values.resize(h.values.size() + 4 * nq);
@@ -389,8 +417,9 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
     evaluate_one(i, s);
   }
   warn_questionable(model, h, least, highest);
+  refine_tip_samples(model, h, tip_in_group);
   for (size_t k = 0; k < n; ++k)
-    if (tipped[k])
+    if (h.tip_sample[k] >= 0)
       h.warnings.push_back(
           fmt::format("the rollers of axis '{}' cannot hold the load somewhere in the cycle (the "
                       "member tips): their loads there are not valid",

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +21,35 @@ namespace {
 constexpr int kPalette[][3] = {{255, 255, 255}, {0, 0, 0},       {31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                                {214, 39, 40},   {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
                                {188, 189, 34},  {23, 190, 207},  {200, 200, 200}};
+
+// PLplot's SVG device names its clip paths and groups with the same ids in every chart
+// ("text-clipping0", ...), and in one HTML page the browser resolves url(#id) to the first
+// element of that id in the document: every chart would be clipped by the first chart's
+// rectangles. Each chart's ids get a prefix of their own, made from the chart's text so that the
+// same report is written byte for byte again.
+std::string with_unique_ids(const std::string& svg) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a
+  for (const unsigned char c : svg) h = (h ^ c) * 1099511628211ull;
+  const std::string prefix = fmt::format("p{:016x}-", h);
+  std::string out;
+  out.reserve(svg.size() + svg.size() / 20);
+  // id="...", url(#...) and href="#..." are the only places an id is named
+  static constexpr const char* kOpeners[] = {"id=\"", "url(#", "href=\"#"};
+  size_t i = 0;
+  while (i < svg.size()) {
+    size_t best = std::string::npos, len = 0;
+    for (const char* o : kOpeners) {
+      const size_t at = svg.find(o, i);
+      if (at < best) best = at, len = std::strlen(o);
+    }
+    if (best == std::string::npos) break;
+    out.append(svg, i, best + len - i);
+    out += prefix;
+    i = best + len;
+  }
+  out.append(svg, i, std::string::npos);
+  return out;
+}
 
 // One chart on PLplot's SVG device, written to a temporary file and read back: PLplot's devices
 // write files. The XML prologue is dropped so that the SVG can sit inside HTML.
@@ -45,7 +76,7 @@ std::string plot(double width, double height, Draw draw) {
   std::string svg = ss.str();
   const size_t start = svg.find("<svg");
   if (start == std::string::npos) throw std::runtime_error("PLplot wrote no SVG");
-  return svg.substr(start);
+  return with_unique_ids(svg.substr(start));
 }
 
 std::pair<double, double> padded(double lo, double hi) {
@@ -56,13 +87,31 @@ std::pair<double, double> padded(double lo, double hi) {
 
 }  // namespace
 
+ScaledUnit si_scaled(double largest, const std::string& unit) {
+  // forces and torques span mN (an idle roller) to MN: a prefix keeps the ticks at 1 to 999
+  if (unit != "N" && unit != "N*m") return {1, unit};
+  static constexpr struct {
+    double factor;
+    const char* prefix;
+  } kPrefixes[] = {{1e6, "M"}, {1e3, "k"}, {1, ""}, {1e-3, "m"}};
+  const double a = std::abs(largest);
+  if (!(a > 0) || !std::isfinite(a)) return {1, unit};
+  for (const auto& p : kPrefixes)
+    if (a >= p.factor) return {p.factor, p.prefix + unit};
+  return {1e-3, "m" + unit};
+}
+
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                            const std::vector<double>& x, const std::vector<Series>& series) {
+  double lo = 0, hi = 0;
+  for (const Series& s : series)
+    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), y_label);
+  std::vector<Series> scaled = series;
+  for (Series& s : scaled)
+    for (double& v : s.y) v /= su.factor;
   return plot(720, 300, [&] {
-    double lo = 0, hi = 0;
-    for (const Series& s : series)
-      for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
-    const auto [y0, y1] = padded(lo, hi);
+    const auto [y0, y1] = padded(lo / su.factor, hi / su.factor);
     const double x0 = x.empty() ? 0 : x.front(), x1 = x.empty() ? 1 : std::max(x.back(), x0 + 1e-9);
     plcol0(1);
     plschr(0, 0.8);
@@ -70,24 +119,25 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
     pladv(0);
     plvpor(0.09, 0.80, 0.14, 0.90);
     plwind(x0, x1, y0, y1);
-    plbox("bcgnst", 0, 0, "bcgnstv", 0, 0);
-    pllab(x_label.c_str(), y_label.c_str(), title.c_str());
+    // f: fixed-point tick labels, never a "(x10^3)" multiplier apart from the axis
+    plbox("bcfgnst", 0, 0, "bcfgnstv", 0, 0);
+    pllab(x_label.c_str(), su.unit.c_str(), title.c_str());
     std::vector<PLINT> colors, line_styles, text_colors;
     std::vector<PLFLT> widths;
     std::vector<const char*> texts;
     std::vector<PLINT> opts;
-    for (size_t i = 0; i < series.size(); ++i) {
+    for (size_t i = 0; i < scaled.size(); ++i) {
       const PLINT c = static_cast<PLINT>(2 + i % 10);
       plcol0(c);
       plwidth(1.5);
-      plline(static_cast<PLINT>(std::min(x.size(), series[i].y.size())), x.data(), series[i].y.data());
+      plline(static_cast<PLINT>(std::min(x.size(), scaled[i].y.size())), x.data(), scaled[i].y.data());
       colors.push_back(c), line_styles.push_back(1), text_colors.push_back(1), widths.push_back(1.5);
-      texts.push_back(series[i].name.c_str()), opts.push_back(PL_LEGEND_LINE);
+      texts.push_back(scaled[i].name.c_str()), opts.push_back(PL_LEGEND_LINE);
     }
-    if (!series.empty()) {
+    if (!scaled.empty()) {
       PLFLT w = 0, h = 0;
       pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0,
-               0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(series.size()), opts.data(), 1.0, 0.6, 2.0, 0, text_colors.data(),
+               0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(scaled.size()), opts.data(), 1.0, 0.6, 2.0, 0, text_colors.data(),
                texts.data(), nullptr, nullptr, nullptr, nullptr, colors.data(), line_styles.data(), widths.data(),
                nullptr, nullptr, nullptr, nullptr);
     }
@@ -97,21 +147,26 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});
-  return plot(720, 90 + 18 * static_cast<double>(n), [&] {
-    double lo = 0, hi = 0;
-    for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
-    const auto [x0, x1] = padded(lo, hi);
+  double lo = 0, hi = 0;
+  for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
+  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), unit);
+  const double height = 90 + 18 * static_cast<double>(n);
+  return plot(720, height, [&] {
+    const auto [x0, x1] = padded(lo / su.factor, hi / su.factor);
     plcol0(1);
     plschr(0, 0.7);
     // room on the left for the quantity names
     pladv(0);
-    plvpor(0.30, 0.92, 0.12, 0.88);
+    // a fixed band below for the tick labels and the unit, whatever the number of bars: as a share of
+    // the page it left a short chart's unit outside its own picture
+    plvpor(0.30, 0.92, 48 / height, 1 - 30 / height);
     plwind(x0, x1, 0, static_cast<PLFLT>(n));
-    plbox("bcgnst", 0, 0, "bc", 0, 0);
-    pllab(unit.c_str(), "", title.c_str());
+    plbox("bcfgnst", 0, 0, "bc", 0, 0);
+    pllab(su.unit.c_str(), "", title.c_str());
     for (size_t i = 0; i < n; ++i) {
       const PLFLT y = static_cast<PLFLT>(n - 1 - i);
-      PLFLT xs[4] = {min[i], max[i], max[i], min[i]}, ys[4] = {y + 0.15, y + 0.15, y + 0.85, y + 0.85};
+      const PLFLT a = min[i] / su.factor, b = max[i] / su.factor;
+      PLFLT xs[4] = {a, b, b, a}, ys[4] = {y + 0.15, y + 0.15, y + 0.85, y + 0.85};
       plcol0(2);
       plfill(4, xs, ys);
       plcol0(1);

@@ -8,6 +8,7 @@
 
 #include "checks.hpp"
 #include "gantry/core/error.hpp"
+#include "gantry/loads/evaluate.hpp"
 
 namespace gantry {
 namespace {
@@ -15,17 +16,10 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kRpm = 60 / kTwoPi;  // rpm per rad/s
 
+using sizing_detail::lower;
 using sizing_detail::upper;
 
-// the history's state at sample i, as the envelope's CONF gives one
-State state_at(const LoadHistory& h, size_t n, size_t i) {
-  State s;
-  s.q.assign(h.q.begin() + static_cast<long>(i * n), h.q.begin() + static_cast<long>((i + 1) * n));
-  s.v.assign(h.v.begin() + static_cast<long>(i * n), h.v.begin() + static_cast<long>((i + 1) * n));
-  s.a.assign(h.a.begin() + static_cast<long>(i * n), h.a.begin() + static_cast<long>((i + 1) * n));
-  s.payload = h.payload[i] != 0;
-  return s;
-}
+State state_at(const LoadHistory& h, size_t n, size_t i) { return sizing_detail::history_state(h, n, i); }
 
 // what one drive of axis k moves, reflected to its motor: the translating mass of everything
 // the axis carries (payload on) or, for a rotary axis, the inertia about its line at the
@@ -54,6 +48,54 @@ Transmission transmission_of(const Axis& axis, const DriveTrainSpec& spec) {
           spec.gearbox.inertia};
 }
 
+// The drive force of axis k at a configuration is affine in the axis' own acceleration (the
+// d'Alembert force of everything it moves, M a_k on a linear axis, at any pose): F = F0 + m a_k.
+// F0 and m at one configuration, by two evaluations.
+struct AffineLoad {
+  double at_rest = 0, per_accel = 0;  // F0 [N or N*m], m [kg or kg*m^2]
+};
+AffineLoad affine_drive_load(const Model& model, int k, State s) {
+  Data data(model);
+  s.a[k] = 0;
+  evaluate_loads(model, s, data);
+  const double f0 = data.axis[k].drive;
+  s.a[k] = 1;
+  evaluate_loads(model, s, data);
+  return {f0, data.axis[k].drive - f0};
+}
+
+// The largest acceleration a >= 0 such that every acceleration in [0, a] is within the train's
+// limits (motor peak torque, gearbox T2B) for the load `load(a)` per drive at a velocity of sign
+// `v_sign` and an axis acceleration a_sign * a. The motor torque is piecewise affine in a (the
+// efficiency switches where the load drives the motor back), so a fine scan finds the first
+// excess and bisection pins it down. Capped at `cap`.
+template <class Load>
+double reachable_acceleration(const Model& model, int k, const DriveTrainSpec& spec, double out_per_load, Load load,
+                              double v_sign, double a_sign, double cap) {
+  const auto within = [&](double a) {
+    const double f = load(a);
+    const DriveDemand d = drive_demand(model, k, spec, f, v_sign, a_sign * a);
+    return std::abs(d.motor_torque) <= spec.motor.peak_torque &&
+           (spec.gearbox.accel_torque <= 0 || std::abs(f) * out_per_load <= spec.gearbox.accel_torque);
+  };
+  if (!within(0)) return 0;
+  constexpr int kSteps = 4096;
+  double ok = 0;
+  for (int i = 1; i <= kSteps; ++i) {
+    const double a = cap * i / kSteps;
+    if (!within(a)) {
+      double bad = a;
+      for (int j = 0; j < 60; ++j) {
+        const double mid = 0.5 * (ok + bad);
+        (within(mid) ? ok : bad) = mid;
+      }
+      return ok;
+    }
+    ok = a;
+  }
+  return cap;
+}
+
 }  // namespace
 
 DriveDemand drive_demand(const Model& model, int k, const DriveTrainSpec& spec, double load, double velocity,
@@ -70,6 +112,70 @@ DriveDemand drive_demand(const Model& model, int k, const DriveTrainSpec& spec, 
   return {motor_torque(motor_torque_for_load(load, velocity, t), spec.motor.inertia, alpha, t),
           std::abs(load) * (linear ? d / 2 : 1.0)};
 }
+
+namespace {
+
+// Whether the train can give the axis its declared limits at all, not only the cycle's demands:
+// its top speed (motor and gearbox input speed) against v_max, and the acceleration and
+// deceleration its peak torques allow at the worst pose against a_max and d_max. The worst pose
+// is the envelope's: the configurations of the largest and smallest drive load, where the load
+// at a reduced acceleration follows from its affine dependence on the axis' own acceleration
+// (exact on a linear axis; on a rotary one the inertia is that of the envelope's pose).
+void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& spec, const QuantityEnvelope& env_drive,
+                             const LoadHistory& history, ComponentVerdict& motor) {
+  const Axis& axis = model.axes[k];
+  const bool linear = axis.kind == AxisKind::linear;
+  const Transmission t = transmission_of(axis, spec);
+  const char* speed_unit = linear ? "m/s" : "rad/s";
+  const char* accel_unit = linear ? "m/s^2" : "rad/s^2";
+  double top = spec.motor.max_speed;
+  if (spec.gearbox.input_speed_max > 0) top = std::min(top, spec.gearbox.input_speed_max);
+  const double v_top = top * t.travel_per_motor_rev / kTwoPi;
+  ComponentCheck v = lower("v_max_reachable", v_top, axis.v_max, speed_unit);
+  v.note = fmt::format("this train allows {:.4g} {} ({} at {:.0f} rpm{})", v_top, speed_unit,
+                       top == spec.motor.max_speed ? "the motor" : "the gearbox input", top * kRpm,
+                       linear ? fmt::format(", {:.4g} mm per motor revolution", t.travel_per_motor_rev * 1e3) : "");
+  motor.checks.push_back(v);
+  if (!(axis.a_max > 0)) return;
+
+  const size_t n = model.axes.size();
+  double friction = 0;  // the cycle's largest guide friction, against the motion
+  if (linear)
+    for (size_t i = 0; i < history.t.size(); ++i) friction = std::max(friction, history.friction[i * n + k]);
+  const double count = axis.drive.count;
+  const double out_per_load =
+      linear ? pinion_pitch_diameter(spec.pinion->module, spec.pinion->teeth, spec.pinion->helix_angle) / 2 : 1.0;
+  const AffineLoad hi = affine_drive_load(model, k, env_drive.max.at);
+  const AffineLoad lo = affine_drive_load(model, k, env_drive.min.at);
+  const double cap = 1000 * std::max(axis.a_max, axis.d_max);
+  // speeding up in + (the largest load, the motor driving) and in - (the smallest load)
+  const double up_pos = reachable_acceleration(
+      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count + friction; }, 1,
+      1, cap);
+  const double up_neg = reachable_acceleration(
+      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count - friction; }, -1,
+      -1, cap);
+  // braking from + (the smallest load) and from - (the largest)
+  const double down_pos = reachable_acceleration(
+      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count + friction; }, 1,
+      -1, cap);
+  const double down_neg = reachable_acceleration(
+      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count - friction; }, -1,
+      1, cap);
+  const auto reach = [&](const char* name, double pos, double neg, double limit, const char* what) {
+    const double a = std::min(pos, neg);
+    ComponentCheck c = lower(name, a, limit, accel_unit);
+    c.governing = pos <= neg ? env_drive.max.at : env_drive.min.at;
+    c.note = fmt::format(
+        "this train allows {}{:.4g} {} {} at the worst pose (the envelope's extreme drive load, payload included{})",
+        a >= cap ? "at least " : "", a, accel_unit, what, linear ? ", the cycle's largest friction against the motion" : "");
+    motor.checks.push_back(c);
+  };
+  reach("a_max_reachable", up_pos, up_neg, axis.a_max, "speeding up");
+  reach("d_max_reachable", down_pos, down_neg, axis.d_max > 0 ? axis.d_max : axis.a_max, "braking");
+}
+
+}  // namespace
 
 std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const DriveTrainSpec& spec,
                                                 const Envelope& envelope, const CyclePlan& plan,
@@ -176,6 +282,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     if (spec.motor.holding_torque <= 0) hold.note = "a vertical axis needs a motor with a holding brake";
     motor.checks.push_back(hold);
   }
+  add_reachability_checks(model, k, spec, *env_drive, history, motor);
   out.push_back(motor);
 
   if (spec.encoder_counts > 0) {

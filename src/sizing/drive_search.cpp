@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "checks.hpp"
 #include "gantry/core/error.hpp"
 
 namespace gantry {
@@ -89,7 +90,7 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
         for (const ComponentVerdict& v : c.verdicts) {
           pass = pass && v.pass();
           for (const ComponentCheck& ch : v.checks)
-            if (ch.limit > 0 && ch.margin < c.margin) c.margin = ch.margin, c.governing = v.kind + "." + ch.check;
+            if (sizing_detail::governs(ch, c.margin)) c.margin = ch.margin, c.governing = v.kind + "." + ch.check;
         }
         take(std::move(c), pass, s.motor.rated_torque);
       }

@@ -11,6 +11,7 @@
 namespace gantry {
 namespace {
 
+using sizing_detail::failed;
 using sizing_detail::lower;
 using sizing_detail::upper;
 
@@ -55,6 +56,22 @@ std::vector<ComponentVerdict> check_guide(const Model& model, int k, const Guide
   double travel = 0;
   for (size_t i = 0; i + 1 < ns; ++i) travel += ds[i] = std::abs(history.q[(i + 1) * n + k] - history.q[i * n + k]);
   std::vector<ComponentVerdict> out;
+  // a layout that cannot hold the load somewhere fails whatever its ratings: the reactions the
+  // other checks read there are the solver's best effort, not an equilibrium
+  ComponentVerdict layout{"guide", "layout", {}};
+  for (const TipCase& tip : envelope.tips)
+    if (tip.axis == k)
+      layout.checks.push_back(failed("holds_load", tip.at,
+                                     "the rollers cannot balance the guide load in this configuration (the member "
+                                     "tips): expected rollers that hold the load both ways, or a wider layout"));
+  if (k < static_cast<int>(history.tip_sample.size()) && history.tip_sample[k] >= 0) {
+    const auto i = static_cast<size_t>(history.tip_sample[k]);
+    layout.checks.push_back(failed(
+        "holds_load_in_cycle", sizing_detail::history_state(history, n, i),
+        fmt::format("the rollers cannot balance the guide load at t = {:.3f} s of the cycle (the member tips)",
+                    history.t[i])));
+  }
+  if (!layout.checks.empty()) out.push_back(std::move(layout));
   for (const Roller& roller : axis.rollers) {
     const std::string base = "rollers." + axis.name + "." + roller.name + ".";
     const QuantityEnvelope* radial = envelope_quantity(envelope, base + "radial_N");

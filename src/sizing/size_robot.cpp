@@ -7,6 +7,8 @@
 #include <limits>
 #include <numbers>
 
+#include "checks.hpp"
+
 namespace gantry {
 namespace {
 
@@ -310,7 +312,7 @@ RobotSizing size_robot(const Model& model, const CatalogSet& catalogs, const Env
     for (const ComponentVerdict& v : a.components) {
       a.pass = a.pass && v.pass();
       for (const ComponentCheck& ch : v.checks)
-        if (ch.limit > 0 && ch.margin < a.margin)
+        if (sizing_detail::governs(ch, a.margin))
           a.margin = ch.margin, a.governing = v.kind + (v.kind == "guide" ? " " + v.id : "") + "." + ch.check;
     }
     r.pass = r.pass && a.pass;

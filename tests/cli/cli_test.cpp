@@ -724,6 +724,30 @@ TEST_F(CliTest, SizeFailsANamedCheckWithExitCodeOne) {
   EXPECT_NE(cycle.err.find("warning: axis 'Y': the acceleration"), std::string::npos) << cycle.err;
 }
 
+// A guide that tips somewhere fails, naming where: before, gantry size warned and said PASS.
+TEST_F(CliTest, SizeFailsALayoutThatTips) {
+  const std::string scenario = shell_quote((kSourceDir / "tests" / "data" / "tipping_portal.toml").string());
+  const Result table = run("size " + scenario);
+  EXPECT_EQ(table.code, 1) << table.err;
+  EXPECT_NE(table.out.find("verdict FAIL"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("axis Y: FAIL, governed by guide layout.holds_load"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("at: gantry loads --at "), std::string::npos) << table.out;
+  const json j = json::parse(run("size " + scenario + " --format json").out);
+  EXPECT_EQ(j["axes"]["X"]["verdict"], "pass");
+  const json& layout = j["axes"]["Y"]["components"][0];
+  EXPECT_EQ(layout["id"], "layout");
+  EXPECT_EQ(layout["verdict"], "fail");
+  // its case reproduces the tip: gantry loads says the member tips there
+  const json& conf = layout["checks"][0]["case"];
+  ASSERT_TRUE(conf.is_object());
+  EXPECT_GT(std::abs(conf["accel"]["Y"].get<double>()), 9.81 * 0.15 / 0.8);
+  const Result loads = run("loads " + scenario + " " + loads_args_of(conf, {}));
+  EXPECT_NE(loads.out.find("the moving element tips"), std::string::npos) << loads.out;
+  // just below the tipping acceleration the carriage stands
+  const Result below = run("loads " + scenario + " --at Y=0mm --accel X=0,Y=1.8m/s^2");
+  EXPECT_EQ(below.out.find("tips"), std::string::npos) << below.out;
+}
+
 TEST_F(CliTest, SizeCatalogDirectoryOverridesAndExtends) {
   fs::create_directories(file("cat"));
   // a user's motors-mine.csv adds a motor; a scenario naming it needs --catalog

@@ -134,5 +134,96 @@ TEST(Report, RendersInHeadlessChromiumWithoutConsoleErrors) {
   fs::remove_all(dir);
 }
 
+// What Chromium shows of the charts, measured in the page by a script added to a copy of the
+// report (the report itself has none): every PLplot chart's axis unit label must be the element
+// a click at its centre hits (a clipped text is not hit), no tick label may carry a "(x10^n)"
+// multiplier, and no id may repeat (url(#id) resolves to the first in the document).
+constexpr const char* kChartProbe = R"(<script>
+window.addEventListener('load', () => {
+  const out = {charts: 0, labelled: 0, hidden: [], multipliers: 0, duplicate_ids: 0, units: []};
+  const ids = new Map();
+  document.querySelectorAll('[id]').forEach(e => ids.set(e.id, (ids.get(e.id) || 0) + 1));
+  ids.forEach(c => { if (c > 1) out.duplicate_ids++; });
+  const unit = /^([mkM]?(N|N\*m)|m|m\/s|m\/s\^2|deg|deg\/s|deg\/s\^2)$/;
+  document.querySelectorAll('figure svg').forEach((svg, i) => {
+    if (!svg.querySelector('clipPath')) return;  // the scheme views are not PLplot's
+    out.charts++;
+    let labelled = false;
+    svg.querySelectorAll('text').forEach(t => {
+      const s = t.textContent.trim();
+      if (/x10/.test(s)) out.multipliers++;
+      if (!unit.test(s)) return;
+      labelled = true;
+      out.units.push(s);
+      t.scrollIntoView({block: 'center', inline: 'center'});
+      const r = t.getBoundingClientRect();
+      const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+      if (!(hit && (hit === t || t.contains(hit)))) out.hidden.push(i + ': ' + s);
+    });
+    if (labelled) out.labelled++;
+  });
+  const pre = document.createElement('pre');
+  pre.id = 'chart-probe';
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+});
+</script>)";
+
+TEST(Report, EveryChartShowsItsUnitUnclippedInChromium) {
+  ASSERT_EQ(std::system("command -v chromium >/dev/null 2>&1"), 0)
+      << "the report test needs Debian's chromium (scripts/test.sh installs it)";
+  const fs::path dir = fs::temp_directory_path() / ("gantry_report_probe_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "profile");
+  std::string html = fp4_report();
+  html.insert(html.rfind("</body>"), kChartProbe);
+  const fs::path page = dir / "probe.html", dom = dir / "dom.html";
+  std::ofstream(page) << html;
+  const std::string cmd = "timeout 120 chromium --headless --no-sandbox --disable-gpu --user-data-dir=" +
+                          (dir / "profile").string() + " --window-size=1200,1600 --dump-dom file://" +
+                          page.string() + " >" + dom.string() + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string text = read(dom);
+  const std::smatch m = [&] {
+    std::smatch r;
+    std::regex_search(text, r, std::regex(R"(<pre id="chart-probe">([^<]*)</pre>)"));
+    return r;
+  }();
+  ASSERT_EQ(m.size(), 2u) << "the probe wrote nothing: " << text.substr(0, 300);
+  const std::string result = m[1].str();
+  const auto number = [&](const std::string& key) {
+    std::smatch r;
+    EXPECT_TRUE(std::regex_search(result, r, std::regex("\"" + key + "\":([0-9]+)"))) << key << " in " << result;
+    return r.size() == 2 ? std::stoi(r[1].str()) : -1;
+  };
+  const int charts = number("charts");
+  EXPECT_GE(charts, 10) << result;
+  EXPECT_EQ(number("labelled"), charts) << "a chart without its unit label: " << result;
+  EXPECT_NE(result.find("\"hidden\":[]"), std::string::npos) << "clipped labels: " << result;
+  EXPECT_EQ(number("multipliers"), 0) << result;
+  EXPECT_EQ(number("duplicate_ids"), 0) << result;
+  // the FP 4's forces and moments are shown in kN and kN*m
+  EXPECT_NE(result.find("\"kN\""), std::string::npos) << result;
+  EXPECT_NE(result.find("\"kN*m\""), std::string::npos) << result;
+  fs::remove_all(dir);
+}
+
+TEST(Plots, SiPrefixesForForcesAndTorques) {
+  EXPECT_EQ(si_scaled(1111, "N").unit, "kN");
+  EXPECT_EQ(si_scaled(1111, "N").factor, 1e3);
+  EXPECT_EQ(si_scaled(999, "N").unit, "N");
+  EXPECT_EQ(si_scaled(2.5e6, "N*m").unit, "MN*m");
+  EXPECT_EQ(si_scaled(0.02, "N").unit, "mN");
+  EXPECT_EQ(si_scaled(0, "N").unit, "N");
+  EXPECT_EQ(si_scaled(5000, "m/s").unit, "m/s");  // only forces and torques take a prefix
+  // one chart's ids are its own: two charts share none
+  const std::string a = line_chart_svg("", "t [s]", "N", {0, 1}, {{"a", {0, 1}}});
+  const std::string b = line_chart_svg("", "t [s]", "N", {0, 1}, {{"b", {0, 2000}}});
+  const std::regex id("id=\"([^\"]+)\"");
+  for (std::sregex_iterator i(a.begin(), a.end(), id), e; i != e; ++i)
+    EXPECT_EQ(b.find("id=\"" + (*i)[1].str() + "\""), std::string::npos) << (*i)[1].str();
+  EXPECT_NE(b.find(plplot_text("kN")), std::string::npos);
+  EXPECT_EQ(b.find(plplot_text("x10")), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gantry

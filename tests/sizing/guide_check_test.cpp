@@ -85,5 +85,43 @@ TEST(GuideCheck, BallCarriagesOnTheirRatingBasis) {
     EXPECT_NEAR(check(v, "life_km").value, std::pow(18000 / P, 3) * 50, 1e-6 * std::pow(18000 / P, 3) * 50);
 }
 
+// The same carriage with its mass 1 m above the rollers: at the full 4 m/s^2 the pitch moment
+// m a h = 100 * 4 * 1 = 400 N*m exceeds the 100 * 9.81 * 0.3 = 294 N*m that gravity on the
+// front rollers can hold (the rollers push only), so the carriage tips onto its front pair from
+// a = 9.81 * 0.3 / 1 = 2.94 m/s^2 on; at rest it stands.
+testing::SizingCase top_heavy_carriage() {
+  std::string text = std::string(testing::kSlideAxis) + roller("T1", "300", "100") + roller("T2", "-300", "100") +
+                     roller("T3", "-300", "-100") + roller("T4", "300", "-100") + testing::kSlideBodyAndCycle;
+  const std::string at = "com = [\"0 mm\", \"0 mm\", \"0 mm\"]";
+  text.replace(text.find(at), at.size(), "com = [\"0 mm\", \"0 mm\", \"1000 mm\"]");
+  return testing::SizingCase(text);
+}
+
+TEST(GuideCheck, ALayoutThatTipsFailsWithTheConfigurationWhereItTips) {
+  const testing::SizingCase f = top_heavy_carriage();
+  GuideRating r;
+  r.id = "CF 20";
+  r.C = 20700, r.C0 = 34600, r.outer_diameter = 0.052;
+  const std::vector<ComponentVerdict> vs = check_guide(f.model, 0, r, f.envelope, f.plan, f.history);
+  ASSERT_FALSE(vs.empty());
+  const ComponentVerdict& layout = vs.front();
+  EXPECT_EQ(layout.kind, "guide");
+  EXPECT_EQ(layout.id, "layout");
+  EXPECT_FALSE(layout.pass());
+  // the envelope's case: an acceleration beyond the 2.94 m/s^2 at which the carriage tips
+  const ComponentCheck& env = check(layout, "holds_load");
+  ASSERT_TRUE(env.governing.has_value());
+  EXPECT_GT(std::abs(env.governing->a[0]), 9.81 * 0.3 / 1.0);
+  EXPECT_LT(env.margin, 0);
+  // the cycle's: its first ramp at 4 m/s^2 tips it at once
+  const ComponentCheck& cyc = check(layout, "holds_load_in_cycle");
+  ASSERT_TRUE(cyc.governing.has_value());
+  EXPECT_GT(std::abs(cyc.governing->a[0]), 9.81 * 0.3 / 1.0);
+  // the same carriage with its mass at the rollers' height holds everywhere: no layout verdict
+  const testing::SizingCase low = carriage();
+  for (const ComponentVerdict& v : check_guide(low.model, 0, r, low.envelope, low.plan, low.history))
+    EXPECT_NE(v.id, "layout");
+}
+
 }  // namespace
 }  // namespace gantry

@@ -95,6 +95,46 @@ TEST(SizeRobot, AFailingComponentFailsItsAxisAndTheRobot) {
   EXPECT_NEAR(r.axes[0].margin, 2.0 / 2.4 - 1, 1e-9);
 }
 
+// The train's own limits by hand (no friction, efficiency 1): s = pi 50 mm / 5 = 31.42 mm per
+// motor revolution, so 4000 rpm give 2.094 m/s; at an acceleration a the motor needs
+// 100 a s / (2 pi) + 5e-4 (2 pi a / s) = 0.5 a + 0.1 a = 0.6 a N*m of its 3 N*m peak (a <= 5 m/s^2),
+// the gearbox output 100 a * 25 mm = 2.5 a N*m of its 15 (a <= 6): the train allows 5 m/s^2
+// both speeding up and braking.
+TEST(SizeRobot, TheTrainMustReachTheAxisLimitsNotOnlyTheCycle) {
+  const testing::SizingCase c(std::string(testing::kSlideAxis) + kNamedTrain + testing::kSlideBodyAndCycle);
+  const AxisSizing a = size(c, shipped_catalogs()).axes[0];
+  const double s = pi * 0.05 / 5;
+  EXPECT_NEAR(check(a, "motor", "v_max_reachable").value, 4000.0 / 60 * s, 1e-12);
+  EXPECT_NEAR(check(a, "motor", "v_max_reachable").limit, 2, 0);
+  EXPECT_NE(check(a, "motor", "v_max_reachable").note.find("this train allows 2.094 m/s"), std::string::npos)
+      << check(a, "motor", "v_max_reachable").note;
+  EXPECT_NEAR(check(a, "motor", "a_max_reachable").value, 5, 1e-9);
+  EXPECT_NEAR(check(a, "motor", "a_max_reachable").limit, 4, 0);
+  EXPECT_NEAR(check(a, "motor", "d_max_reachable").value, 5, 1e-9);
+  EXPECT_TRUE(check(a, "motor", "a_max_reachable").pass);
+
+  // the axis declares 2.5 m/s and 6 m/s^2 but its cycle moves at 1.5 m/s and 2 m/s^2: the cycle's
+  // checks pass, the train's limits (2.094 m/s, 5 m/s^2) do not
+  std::string slow = std::string(testing::kSlideAxis) + kNamedTrain + testing::kSlideBodyAndCycle;
+  slow.replace(slow.find("v_max = \"2 m/s\""), 15, "v_max = \"2.5 m/s\"");
+  slow.replace(slow.find("a_max = \"4 m/s^2\""), 17, "a_max = \"6 m/s^2\"");
+  for (size_t at = slow.find("[[cycle.move]]"); at != std::string::npos; at = slow.find("[[cycle.move]]", at + 1))
+    slow.insert(at + 15, "v_max = { X = \"1.5 m/s\" }\na_max = { X = \"2 m/s^2\" }\n");
+  const testing::SizingCase d(slow);
+  const RobotSizing r = size(d, shipped_catalogs());
+  const AxisSizing& b = r.axes[0];
+  EXPECT_TRUE(check(b, "motor", "speed_rpm").pass);
+  EXPECT_TRUE(check(b, "motor", "peak_torque_Nm").pass);
+  EXPECT_FALSE(check(b, "motor", "v_max_reachable").pass);
+  EXPECT_NEAR(check(b, "motor", "v_max_reachable").margin, 4000.0 / 60 * s / 2.5 - 1, 1e-12);
+  EXPECT_FALSE(check(b, "motor", "a_max_reachable").pass);
+  EXPECT_NEAR(check(b, "motor", "a_max_reachable").value, 5, 1e-9);
+  ASSERT_TRUE(check(b, "motor", "a_max_reachable").governing.has_value());
+  EXPECT_NEAR(std::abs(check(b, "motor", "a_max_reachable").governing->a[0]), 6, 1e-12);
+  EXPECT_FALSE(r.pass);
+  EXPECT_EQ(b.governing, "motor.a_max_reachable");  // 5 of 6 m/s^2, -16.7 %, against -16.2 % for the speed
+}
+
 // drive_search_test's catalogs, whose answer by hand is M-mid / G5 / R-ok
 CatalogSet hand_catalogs() {
   CatalogSet set;

@@ -60,8 +60,17 @@ struct EnvelopeOptions {
                             // remaining gap is reported in `bound`
 };
 
+// An axis whose rollers cannot balance the guide load somewhere in the configuration space (the
+// member tips, or lifts off every roller that could hold it): its roller loads there are not
+// valid and the guide fails, with `at` (a configuration where it tips) as the case.
+struct TipCase {
+  int axis = 0;
+  State at;
+};
+
 struct Envelope {
   std::vector<QuantityEnvelope> quantities;
+  std::vector<TipCase> tips;          // one per axis that tips somewhere, in axis order
   std::vector<std::string> warnings;  // rollers that tip or lift off, drives that reverse, open gaps
   long evaluations = 0;               // calls of the load chain
   long boxes = 0;                     // branch-and-bound boxes examined

@@ -56,6 +56,8 @@ struct LoadHistory {
   std::vector<double> friction;              // guide friction magnitude [sample * n_axes + axis] [N]
   std::vector<double> values;                // [sample * quantities.size() + quantity]
   std::vector<std::string> warnings;         // rollers that tip, once per axis
+  std::vector<long> tip_sample;              // per axis: the first sample at which its rollers cannot
+                                             // hold the load (the member tips), -1: none
 };
 // Throws PreconditionError for a rate that is not positive and finite, or a plan of another model.
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz);

@@ -12,11 +12,21 @@ struct Series {
   std::vector<double> y;
 };
 
-// y(x) of each series, one colour each, with a legend.
+// A unit with the SI prefix that brings `largest` (in the unit) to 1 .. 999 of it: forces and
+// torques only ("N" -> "kN" with factor 1e3, "N*m" -> "kN*m"); other units unchanged, factor 1.
+// Charts divide their values by the factor and label the axis with the prefixed unit.
+struct ScaledUnit {
+  double factor = 1;
+  std::string unit;
+};
+ScaledUnit si_scaled(double largest, const std::string& unit);
+
+// y(x) of each series (y in the unit `y_label`, shown with its SI prefix), one colour each, with a legend.
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                            const std::vector<double>& x, const std::vector<Series>& series);
 
-// One horizontal bar per quantity from its minimum to its maximum, zero marked.
+// One horizontal bar per quantity from its minimum to its maximum, zero marked (values in `unit`,
+// shown with its SI prefix).
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max);
 
