@@ -68,6 +68,8 @@ add_library(gantry_loads
   src/loads/distribution.cpp
   src/loads/evaluate.cpp
   src/loads/evaluate_x4.cpp
+  src/loads/batch.cpp
+  src/loads/quantities.cpp
   src/loads/preconditions.cpp
   src/loads/paper_method.cpp
   src/loads/paper_input.cpp

@@ -7,40 +7,25 @@
 #include "gantry/loads/preconditions.hpp"
 #include "gantry/loads/roller_solver.hpp"
 #include "roller_warm_start.hpp"
+#include "steps.hpp"
 
 namespace gantry {
 
 namespace {
 
+// the drive's share (steps.hpp) kept in Data, and the guide's load as the rollers' solver takes
+// it: minus the guide load, moments last, in the carrier frame
 GANTRY_HOT_INLINE Vector6 split_drive_load_unchecked(const Model& model, Data& data, int k) {
   const Axis& axis = model.axes[k];
   AxisLoads& out = data.axis[k];
-  // everything below is in the carrier frame, where the layout is constant; a carrier that cannot
-  // turn has the world's axes (most of a gantry's), and needs no rotation
-  const int link = axis.carrier_link(k);
-  const bool turns = link >= 0 && model.axes[link].frame_turns;
-  const Matrix3* R = turns ? &data.link_pose_W[link].R : nullptr;
-  Vector3 F = out.centre_load_W.force, M = out.centre_load_W.moment;
-  if (turns) F = R->transpose() * F, M = R->transpose() * M;
-  Vector3 guide_F = F;
-  if (axis.kind == AxisKind::linear) {
-    // the drive takes the force along the axis at its line of action (paper: F_Z_O1, F_Y_O2,
-    // F_X_O3 to the rack and pinion; offset: paper notes 4.7, erratum E62)
-    const Vector3& d = axis.direction;
-    out.drive = -F.dot(d);
-    const Vector3 reaction = out.drive * d;
-    guide_F += reaction;
-    M += axis.drive.p_OD.cross(reaction);
-  } else {
-    // the drive takes the torque about the rotation axis (a line through `origin`)
-    const Vector3 p_OA = axis.origin - axis.centre_at;
-    out.drive = -(M - p_OA.cross(F)).dot(axis.direction);
-    M += out.drive * axis.direction;
-  }
+  Vector3 guide_F, M;
+  unchecked::drive_share_step(model, unchecked::ScalarView(data), k, out.drive, guide_F, M);
   out.per_drive = out.drive / axis.drive.count;
-  if (turns) {
-    out.guide_load_W.force = *R * guide_F;
-    out.guide_load_W.moment = *R * M;
+  const int link = axis.carrier_link(k);
+  if (link >= 0 && model.axes[link].frame_turns) {
+    const Matrix3& R = data.link_pose_W[link].R;
+    out.guide_load_W.force = R * guide_F;
+    out.guide_load_W.moment = R * M;
   } else {
     out.guide_load_W.force = guide_F;
     out.guide_load_W.moment = M;

@@ -731,78 +731,8 @@ void warn_questionable(const Model& model, Envelope& env) {
 
 std::vector<QuantityEnvelope> envelope_quantities(const Model& model) {
   std::vector<QuantityEnvelope> out;
-  const char* xyz[] = {"x", "y", "z"};
-  for (int k = 0; k < model.n_axes(); ++k) {
-    const Axis& a = model.axes[k];
-    for (int c = 0; c < 3; ++c)
-      out.push_back(
-          {fmt::format("centres.{}.force_N.{}", a.name, xyz[c]), "N", QuantityKind::centre_force, k, c, {}, {}, false});
-    for (int c = 0; c < 3; ++c)
-      out.push_back({fmt::format("centres.{}.moment_Nm.{}", a.name, xyz[c]),
-                     "N*m",
-                     QuantityKind::centre_moment,
-                     k,
-                     c,
-                     {},
-                     {},
-                     false});
-  }
-  for (int k = 0; k < model.n_axes(); ++k) {
-    const Axis& a = model.axes[k];
-    const bool lin = a.kind == AxisKind::linear;
-    out.push_back({fmt::format("drives.{}.{}", a.name, lin ? "force_N" : "torque_Nm"),
-                   lin ? "N" : "N*m",
-                   QuantityKind::drive,
-                   k,
-                   0,
-                   {},
-                   {},
-                   false});
-  }
-  for (int k = 0; k < model.n_axes(); ++k) {
-    const Axis& a = model.axes[k];
-    for (size_t i = 0; i < a.rollers.size(); ++i) {
-      out.push_back({fmt::format("rollers.{}.{}.radial_N", a.name, a.rollers[i].name),
-                     "N",
-                     QuantityKind::roller_radial,
-                     k,
-                     static_cast<int>(i),
-                     {},
-                     {},
-                     false});
-      if (a.rollers[i].has_axial)
-        out.push_back({fmt::format("rollers.{}.{}.axial_N", a.name, a.rollers[i].name),
-                       "N",
-                       QuantityKind::roller_axial,
-                       k,
-                       static_cast<int>(i),
-                       {},
-                       {},
-                       false});
-    }
-  }
+  for (LoadQuantity& q : load_quantities(model)) out.emplace_back(std::move(q));
   return out;
-}
-
-double quantity_value(const QuantityEnvelope& q, const Data& data) {
-  GANTRY_THROW_UNLESS(q.axis >= 0 && static_cast<size_t>(q.axis) < data.axis.size(), "the quantity's axis is not in data");
-  const AxisLoads& a = data.axis[q.axis];
-  const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
-  GANTRY_THROW_UNLESS(roller ? q.index >= 0 && static_cast<size_t>(q.index) < a.rollers.size() : q.index >= 0 && q.index < 3,
-                      "the quantity's component or roller is not in data");
-  switch (q.kind) {
-    case QuantityKind::centre_force:
-      return a.centre_load_W.force[q.index];
-    case QuantityKind::centre_moment:
-      return a.centre_load_W.moment[q.index];
-    case QuantityKind::drive:
-      return a.drive;
-    case QuantityKind::roller_radial:
-      return a.rollers[q.index].radial_N;
-    case QuantityKind::roller_axial:
-      return a.rollers[q.index].axial_N;
-  }
-  return 0;
 }
 
 struct EnvelopeWorkspace::Impl {

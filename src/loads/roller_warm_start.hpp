@@ -51,6 +51,15 @@ GANTRY_HOT_INLINE ScaledLoad scaled_load(const RollerSystem& s, const double* b_
 
 inline bool balances(double unbalanced, double b_norm) { return unbalanced <= 1e-9 * b_norm + 1e-12; }
 
+// The warm start's tests in squares of the scaled load's norm |b| (no square root on its path),
+// for one state (solve_in_piece) and four (evaluate_x4.cpp) alike: the load balances where its
+// unbalanced part u holds u^2 <= kWarmBalanceRelSq |b|^2 + kWarmBalanceAbsSq, the sufficient test
+// for balances()' u <= 1e-9 |b| + 1e-12; a piece's inequality holds where its row y >= 0 or
+// y^2 <= kWarmPieceRelSq |b|^2, the full solve's 1e-12 |b| a hair inside for rounding.
+inline constexpr double kWarmBalanceRelSq = 1e-18;
+inline constexpr double kWarmBalanceAbsSq = 1e-24;
+inline constexpr double kWarmPieceRelSq = (1 - 1e-9) * 1e-24;
+
 // Products M b for a map in the block layout of RollerPiece::G_blocks (every row of each block,
 // the padding's zeros included), each row summed in column order. Written with four-lane vectors
 // where the compiler has them (it does not vectorise the plain loops by itself here): one AVX
@@ -157,8 +166,8 @@ GANTRY_HOT_INLINE bool solve_in_piece(const RollerSystem& s, const ScaledLoad& s
   // keep the warm start's 1e-12 |b|, a hair inside it for rounding.
   const double u_sq = unbalanced_part_sq(s, sl.b);
   unbalanced = std::sqrt(u_sq);
-  const bool balanced = u_sq <= 1e-18 * sl.norm_sq + 1e-24;
-  return piece_solution_sq(s, s.pieces[piece], sl.b, (1 - 1e-9) * 1e-24 * sl.norm_sq, balanced, x);
+  const bool balanced = u_sq <= kWarmBalanceRelSq * sl.norm_sq + kWarmBalanceAbsSq;
+  return piece_solution_sq(s, s.pieces[piece], sl.b, kWarmPieceRelSq * sl.norm_sq, balanced, x);
 }
 
 }  // namespace gantry::unchecked

@@ -11,8 +11,7 @@
 #include <sys/mman.h>
 #endif
 
-#include "../loads/evaluate_x4.hpp"
-#include "../loads/unchecked.hpp"
+#include "gantry/loads/batch.hpp"
 #include "gantry/loads/evaluate.hpp"
 #include "gantry/loads/preconditions.hpp"
 
@@ -80,7 +79,7 @@ void warn_questionable(const Model& model, LoadHistory& h, const std::vector<dou
   const size_t nq = h.quantities.size();
   std::vector<std::string> lifting(model.axes.size());
   for (size_t j = 0; j < nq; ++j) {
-    const QuantityEnvelope& q = h.quantities[j];
+    const LoadQuantity& q = h.quantities[j];
     if (q.kind != QuantityKind::drive && q.kind != QuantityKind::roller_radial) continue;
     const double lo = std::min(0.0, least[j]), hi = highest[j];
     const double scale = std::max(hi, -lo);
@@ -140,39 +139,34 @@ void reserve_large(std::vector<T>& v, size_t n) {
 #endif
 }
 
-// row[j] = *source[j] for the nq quantities, and their running extremes. Two loops on unaliased
-// pointers: the gather, then the extremes, which the compiler vectorises (one loop doing both
-// reloaded the pointers after every store, at about 11 instructions a quantity).
-GANTRY_HOT_CLONES void gather_row(const double* const* __restrict source, size_t nq, double* __restrict row,
-                                  double* __restrict least, double* __restrict highest) {
-#pragma GCC unroll 4
-  for (size_t j = 0; j < nq; ++j) row[j] = *source[j];
-  for (size_t j = 0; j < nq; ++j) {
-    least[j] = row[j] < least[j] ? row[j] : least[j];
-    highest[j] = row[j] > highest[j] ? row[j] : highest[j];
-  }
+
+// The sample times of a history: every 1/rate from 0, and the plan's end where it falls between.
+void sample_times(const CyclePlan& plan, double rate_Hz, std::vector<double>& t) {
+  const double dt = 1 / rate_Hz;
+  const auto steps = static_cast<long>(std::floor(plan.duration * rate_Hz * (1 + 1e-15)));
+  GANTRY_THROW_UNLESS(steps < 50'000'000, "too many samples: lower the rate");
+  const bool tail = plan.duration - static_cast<double>(steps) * dt > 1e-12 * std::max(1.0, plan.duration);
+  t.resize(static_cast<size_t>(steps) + 1 + (tail ? 1 : 0));
+  for (long i = 0; i <= steps; ++i) t[static_cast<size_t>(i)] = static_cast<double>(i) * dt;
+  if (tail) t.back() = plan.duration;
 }
 
-#if defined(GANTRY_HAS_LANES4)
-const double* lane0(const unchecked::Lanes4& v) { return reinterpret_cast<const double*>(&v); }
-
-// a quantity's least value and the greatest of 0 and its values, a lane per sample
-struct Extremes4 {
-  unchecked::Lanes4 least, highest;
-};
-// gather_row for four samples: rows[l * nq + j] = lane l of *source[j], and the running extremes
-// kept per lane (merged once the history is made)
-GANTRY_HOT_CLONES void scatter_rows(const double* const* __restrict source, size_t nq, double* __restrict rows,
-                                    Extremes4* __restrict extremes) {
-  for (size_t j = 0; j < nq; ++j) {
-    const unchecked::Lanes4 v = unchecked::lanes(source[j]);
-    rows[j] = v[0], rows[nq + j] = v[1], rows[2 * nq + j] = v[2], rows[3 * nq + j] = v[3];
-    Extremes4& e = extremes[j];
-    e.least = v < e.least ? v : e.least;
-    e.highest = v > e.highest ? v : e.highest;
+// The state at each of h.t into h.q, h.v, h.a and h.payload (sized for them): the step of each
+// is the last one started, found by walking on rather than searching (as cycle_state_at would).
+void sample_states(const CyclePlan& plan, size_t n, LoadHistory& h) {
+  State st;
+  st.q.resize(n), st.v.resize(n), st.a.resize(n);
+  size_t step = 0;
+  for (size_t i = 0; i < h.t.size(); ++i) {
+    const double t = std::clamp(h.t[i], 0.0, plan.duration);
+    while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
+    state_in_step(plan.steps[step], n, t, st);
+    std::copy(st.q.begin(), st.q.end(), h.q.begin() + static_cast<long>(i * n));
+    std::copy(st.v.begin(), st.v.end(), h.v.begin() + static_cast<long>(i * n));
+    std::copy(st.a.begin(), st.a.end(), h.a.begin() + static_cast<long>(i * n));
+    h.payload[i] = st.payload;
   }
 }
-#endif
 
 }  // namespace
 
@@ -217,30 +211,6 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
   return s;
 }
 
-namespace {
-
-// A tip found in a group of four names the group's first sample; the lanes are evaluated one by
-// one (in a fresh workspace, without a warm start) to name the sample that tips.
-void refine_tip_samples(const Model& model, LoadHistory& h, const std::vector<char>& in_group) {
-  const size_t n = model.axes.size();
-  for (size_t k = 0; k < n; ++k) {
-    if (!in_group[k]) continue;
-    Data data(model);
-    State s = State::rest(model);
-    const auto first = static_cast<size_t>(h.tip_sample[k]);
-    for (size_t i = first; i < first + 4 && i < h.t.size(); ++i) {
-      for (size_t j = 0; j < n; ++j) s.q[j] = h.q[i * n + j], s.v[j] = h.v[i * n + j], s.a[j] = h.a[i * n + j];
-      s.payload = h.payload[i] != 0;
-      evaluate_loads(model, s, data);
-      if (!data.axis[k].balanced) {
-        h.tip_sample[k] = static_cast<long>(i);
-        break;
-      }
-    }
-  }
-}
-
-}  // namespace
 
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz) {
   LoadHistory h;
@@ -255,169 +225,26 @@ void compute_load_history(const Model& model, const CyclePlan& plan, double rate
   for (std::vector<double>* series : {&h.t, &h.q, &h.v, &h.a, &h.friction, &h.values}) series->clear();
   h.payload.clear();
   h.warnings.clear();
-  h.quantities = envelope_quantities(model);
+  BatchWorkspace workspace(model);
+  h.quantities = workspace.quantities();
   const size_t n = model.axes.size(), nq = h.quantities.size();
-  const double dt = 1 / rate_Hz;
-  const auto steps = static_cast<long>(std::floor(plan.duration * rate_Hz * (1 + 1e-15)));
-  GANTRY_THROW_UNLESS(steps < 50'000'000, "too many samples: lower the rate");
-  const bool tail = plan.duration - static_cast<double>(steps) * dt > 1e-12 * std::max(1.0, plan.duration);
-  const size_t ns = static_cast<size_t>(steps) + 1 + (tail ? 1 : 0);
-  h.t.resize(ns);
-  for (long i = 0; i <= steps; ++i) h.t[static_cast<size_t>(i)] = static_cast<double>(i) * dt;
-  if (tail) h.t.back() = plan.duration;
-  // the per-axis series are sized (and zeroed) once; the quantities, the largest by far, are
-  // appended a sample at a time so that their memory is written only once
-  for (std::vector<double>* series : {&h.q, &h.v, &h.a, &h.friction}) {
+  sample_times(plan, rate_Hz, h.t);
+  const size_t ns = h.t.size();
+  // the states are sized (and zeroed) once; the friction and the quantities, the largest by far,
+  // are appended a sample at a time so that their memory is written only once
+  for (std::vector<double>* series : {&h.q, &h.v, &h.a}) {
     reserve_large(*series, ns * n);
     series->resize(ns * n);
   }
-  h.payload.resize(ns);
+  reserve_large(h.friction, ns * n);
   reserve_large(h.values, ns * nq);
-  // each quantity's extremes for warn_questionable, kept as the rows are made (in cache) rather
-  // than by a second pass over the whole history (42 MB for 100 000 FP 4 samples)
-  std::vector<double> least(nq, std::numeric_limits<double>::infinity()), highest(nq, 0.0);
-  State s = State::rest(model);
-  Data data(model);
-  // where each quantity lies in data (quantity_value's switch, resolved once: data's buffers do
-  // not move while it is reused)
-  std::vector<const double*> source(nq);
-  for (size_t j = 0; j < nq; ++j) {
-    const QuantityEnvelope& q = h.quantities[j];
-    quantity_value(q, data);  // checks the quantity fits data
-    const AxisLoads& a = data.axis[static_cast<size_t>(q.axis)];
-    switch (q.kind) {
-      case QuantityKind::centre_force:
-        source[j] = &a.centre_load_W.force[q.index];
-        break;
-      case QuantityKind::centre_moment:
-        source[j] = &a.centre_load_W.moment[q.index];
-        break;
-      case QuantityKind::drive:
-        source[j] = &a.drive;
-        break;
-      case QuantityKind::roller_radial:
-        source[j] = &a.rollers[static_cast<size_t>(q.index)].radial_N;
-        break;
-      case QuantityKind::roller_axial:
-        source[j] = &a.rollers[static_cast<size_t>(q.index)].axial_N;
-        break;
-    }
-  }
-  // the first sample at which each axis' rollers cannot hold the load; a group of four records
-  // its first sample, refined to the lane below
-  h.tip_sample.assign(n, -1);
-  std::vector<char> tip_in_group(n, 0);
-  // the state of sample i, recorded in the history (q, v, a, payload): the step of each is the
-  // last one started, found by walking on rather than searching (as cycle_state_at would,
-  // clamped to the cycle)
-  size_t step = 0;
-  const auto sample_state = [&](size_t i, State& st) {
-    const double t = std::clamp(h.t[i], 0.0, plan.duration);
-    while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
-    state_in_step(plan.steps[step], n, t, st);
-    // data was made for the model and st is sized for it: of evaluate_loads' checks only the
-    // state's finiteness is left, done here as the state is copied out (a profile of a huge
-    // distance could overflow)
-    double* q = &h.q[i * n];
-    double* v = &h.v[i * n];
-    double* a = &h.a[i * n];
-    double poison = 0;  // stays 0 unless a value is infinite or NaN (0 * inf is NaN)
-    for (size_t k = 0; k < n; ++k) {
-      q[k] = st.q[k], v[k] = st.v[k], a[k] = st.a[k];
-      poison += 0 * st.q[k] + 0 * st.v[k] + 0 * st.a[k];
-    }
-    if (poison != 0) require_state_fits(model, st);  // throws, naming the axis
-    h.payload[i] = st.payload;
-  };
-  // the loads of sample i, one evaluation
-  const auto evaluate_one = [&](size_t i, const State& st) {
-    unchecked::evaluate_loads(model, st, data);
-    double* friction = &h.friction[i * n];
-    for (size_t k = 0; k < n; ++k) {
-      friction[k] = data.axis[k].friction_N;
-      if (!data.axis[k].balanced && h.tip_sample[k] < 0) h.tip_sample[k] = static_cast<long>(i);
-    }
-    // the row is zeroed by resize, in the cache lines that the gather then fills, rather than
-    // copied from a buffer
-    h.values.resize(h.values.size() + nq);
-    gather_row(source.data(), nq, &h.values[i * nq], least.data(), highest.data());
-  };
-#if defined(GANTRY_HAS_LANES4)
-  // Four samples at a time where they share the payload (all but those around a pick or a
-  // place): evaluate_loads_x4, a lane per sample, about twice as fast per sample where it pays
-  // off at all (evaluate_x4_pays_off). The rollers'
-  // warm start passes between the two evaluations, so that each tries the piece of the sample
-  // before it, as one evaluation after another would.
-  unchecked::DataX4 data4(model);
-  // (the first lane of each quantity's value: a pointer to Lanes4 would lose its alignment as a
-  // template argument)
-  std::vector<const double*> source4(nq);
-  for (size_t j = 0; j < nq; ++j) {
-    const QuantityEnvelope& q = h.quantities[j];
-    const unchecked::AxisLoadsX4& a = data4.axis[static_cast<size_t>(q.axis)];
-    const auto r = static_cast<size_t>(q.index);
-    switch (q.kind) {
-      case QuantityKind::centre_force:
-        source4[j] = lane0(a.centre[r]);
-        break;
-      case QuantityKind::centre_moment:
-        source4[j] = lane0(a.centre[3 + r]);
-        break;
-      case QuantityKind::drive:
-        source4[j] = lane0(a.drive);
-        break;
-      case QuantityKind::roller_radial:
-        source4[j] = lane0(a.rollers[r].radial_N);
-        break;
-      case QuantityKind::roller_axial:
-        source4[j] = lane0(a.rollers[r].axial_N);
-        break;
-    }
-  }
-  std::vector<Extremes4> extremes4(
-      nq, Extremes4{unchecked::splat(std::numeric_limits<double>::infinity()), unchecked::splat(0)});
-  State four[4] = {s, s, s, s};
-  const bool by_four = unchecked::evaluate_x4_pays_off();
-  size_t i = 0;
-  for (; by_four && i + 4 <= ns; i += 4) {
-    for (size_t l = 0; l < 4; ++l) sample_state(i + l, four[l]);
-    const bool payload = four[0].payload;
-    if (four[1].payload != payload || four[2].payload != payload || four[3].payload != payload) {
-      for (size_t l = 0; l < 4; ++l) evaluate_one(i + l, four[l]);
-      continue;
-    }
-    for (size_t k = 0; k < n; ++k) {
-      unchecked::AxisStateX4& st = data4.state[k];
-      st.q = unchecked::Lanes4{four[0].q[k], four[1].q[k], four[2].q[k], four[3].q[k]};
-      st.v = unchecked::Lanes4{four[0].v[k], four[1].v[k], four[2].v[k], four[3].v[k]};
-      st.a = unchecked::Lanes4{four[0].a[k], four[1].a[k], four[2].a[k], four[3].a[k]};
-      data4.axis[k].roller_piece = data.axis[k].roller_piece;
-    }
-    data4.payload = payload;
-    unchecked::evaluate_loads_x4(model, data4);
-    for (size_t k = 0; k < n; ++k) {
-      const unchecked::AxisLoadsX4& a = data4.axis[k];
-      data.axis[k].roller_piece = a.roller_piece;
-      if (!a.balanced && h.tip_sample[k] < 0) h.tip_sample[k] = static_cast<long>(i), tip_in_group[k] = 1;
-      for (size_t l = 0; l < 4; ++l) h.friction[(i + l) * n + k] = a.friction_N[l];
-    }
-    h.values.resize(h.values.size() + 4 * nq);
-    scatter_rows(source4.data(), nq, &h.values[i * nq], extremes4.data());
-  }
-  for (size_t j = 0; j < nq; ++j)
-    for (int l = 0; l < 4; ++l) {
-      least[j] = std::min(least[j], extremes4[j].least[l]);
-      highest[j] = std::max(highest[j], extremes4[j].highest[l]);
-    }
-#else
-  size_t i = 0;
-#endif
-  for (; i < ns; ++i) {
-    sample_state(i, s);
-    evaluate_one(i, s);
-  }
-  warn_questionable(model, h, least, highest);
-  refine_tip_samples(model, h, tip_in_group);
+  h.payload.resize(ns);
+  sample_states(plan, n, h);
+  RowStats stats;
+  evaluate_rows(model, StateRows{ns, h.q.data(), h.v.data(), h.a.data(), h.payload.data()}, workspace, h.values,
+                &h.friction, stats);
+  warn_questionable(model, h, stats.least, stats.highest);
+  h.tip_sample = stats.tip_state;
   for (size_t k = 0; k < n; ++k)
     if (h.tip_sample[k] >= 0)
       h.warnings.push_back(

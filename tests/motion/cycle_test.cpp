@@ -138,7 +138,7 @@ size_t expect_history_matches_evaluations(const Model& model, double rate_Hz, co
     Data data(model);
     evaluate_loads(model, s, data);
     double scale = 1;
-    for (const QuantityEnvelope& q : h.quantities) scale = std::max(scale, std::abs(quantity_value(q, data)));
+    for (const LoadQuantity& q : h.quantities) scale = std::max(scale, std::abs(quantity_value(q, data)));
     bool equal = true;
     for (size_t j = 0; j < nq; ++j) {
       const double expected = quantity_value(h.quantities[j], data);

@@ -25,15 +25,15 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "gantry/loads/data.hpp"
+#include "gantry/loads/quantities.hpp"
 #include "gantry/model/state.hpp"
 
 namespace gantry {
-
-enum class QuantityKind { centre_force, centre_moment, drive, roller_radial, roller_axial };
 
 struct Extreme {
   double value = 0;  // attained at `at` [N or N*m]
@@ -41,12 +41,10 @@ struct Extreme {
   State at;
 };
 
-struct QuantityEnvelope {
-  std::string name;  // "centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N", ...
-  std::string unit;  // "N" or "N*m"
-  QuantityKind kind = QuantityKind::centre_force;
-  int axis = 0;
-  int index = 0;  // the component (0, 1, 2 for x, y, z) or the roller
+// A quantity (gantry/loads/quantities.hpp) with its extremes over the configuration space.
+struct QuantityEnvelope : LoadQuantity {
+  QuantityEnvelope() = default;
+  explicit QuantityEnvelope(LoadQuantity q) : LoadQuantity(std::move(q)) {}
   Extreme max, min;
   bool lift_off = false;  // a cam follower whose minimum reaches zero: it lifts off somewhere
   bool reverses = false;  // a drive whose force or torque takes both signs: its backlash is crossed
@@ -91,12 +89,9 @@ class EnvelopeWorkspace {
 Envelope compute_envelope(const Model& model, const EnvelopeOptions& options = {});
 Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, EnvelopeWorkspace& workspace);
 
-// The reported quantities of a model, in the order compute_envelope lists them, with max and min
-// unset.
+// The reported quantities of a model (load_quantities), in the order compute_envelope lists them,
+// with max and min unset.
 std::vector<QuantityEnvelope> envelope_quantities(const Model& model);
-
-// The value of quantity q in an evaluated Data.
-double quantity_value(const QuantityEnvelope& q, const Data& data);
 
 // Brute force: every quantity over a grid (`positions` points across each linear range, `angles`
 // across each rotary range, accelerations -A, 0, +A, rotary speeds -v_max, 0, +v_max, payload on

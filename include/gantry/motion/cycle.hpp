@@ -49,7 +49,7 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
 // The time history: samples every 1/rate from 0 and at the end, each with its state and every
 // quantity of envelope_quantities(model).
 struct LoadHistory {
-  std::vector<QuantityEnvelope> quantities;  // names and units (max, min unused)
+  std::vector<LoadQuantity> quantities;          // names and units, in load_quantities' order
   std::vector<double> t;                     // [s]
   std::vector<double> q, v, a;               // [sample * n_axes + axis]
   std::vector<char> payload;                 // per sample

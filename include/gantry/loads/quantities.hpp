@@ -1,0 +1,36 @@
+// The quantities one evaluation reports, in the order every table, envelope, history and batch
+// lists them: per axis the centre's force and moment components, then every axis' drive, then
+// every roller's radial (and axial) load. Their names are the JSON keys' paths
+// ("centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gantry/loads/data.hpp"
+
+namespace gantry {
+
+enum class QuantityKind { centre_force, centre_moment, drive, roller_radial, roller_axial };
+
+struct LoadQuantity {
+  std::string name;  // "centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N", ...
+  std::string unit;  // "N" or "N*m"
+  QuantityKind kind = QuantityKind::centre_force;
+  int axis = 0;
+  int index = 0;  // the component (0, 1, 2 for x, y, z) or the roller
+};
+
+// The reported quantities of a model, in the order above.
+std::vector<LoadQuantity> load_quantities(const Model& model);
+
+// How many there are (without formatting their names).
+size_t quantity_count(const Model& model);
+
+// Where quantity q lies in an evaluated Data (its buffers do not move while the Data is reused,
+// so a caller reading many evaluations resolves this once). Throws PreconditionError for a
+// quantity of another model.
+const double& quantity_ref(const LoadQuantity& q, const Data& data);
+inline double quantity_value(const LoadQuantity& q, const Data& data) { return quantity_ref(q, data); }
+
+}  // namespace gantry

@@ -1,0 +1,69 @@
+#include "gantry/loads/quantities.hpp"
+
+#include <fmt/format.h>
+
+#include "gantry/core/error.hpp"
+
+namespace gantry {
+
+std::vector<LoadQuantity> load_quantities(const Model& model) {
+  std::vector<LoadQuantity> out;
+  const char* xyz[] = {"x", "y", "z"};
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& a = model.axes[k];
+    for (int c = 0; c < 3; ++c)
+      out.push_back({fmt::format("centres.{}.force_N.{}", a.name, xyz[c]), "N", QuantityKind::centre_force, k, c});
+    for (int c = 0; c < 3; ++c)
+      out.push_back({fmt::format("centres.{}.moment_Nm.{}", a.name, xyz[c]), "N*m", QuantityKind::centre_moment, k, c});
+  }
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& a = model.axes[k];
+    const bool lin = a.kind == AxisKind::linear;
+    out.push_back({fmt::format("drives.{}.{}", a.name, lin ? "force_N" : "torque_Nm"), lin ? "N" : "N*m",
+                   QuantityKind::drive, k, 0});
+  }
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& a = model.axes[k];
+    for (size_t i = 0; i < a.rollers.size(); ++i) {
+      const int r = static_cast<int>(i);
+      out.push_back(
+          {fmt::format("rollers.{}.{}.radial_N", a.name, a.rollers[i].name), "N", QuantityKind::roller_radial, k, r});
+      if (a.rollers[i].has_axial)
+        out.push_back(
+            {fmt::format("rollers.{}.{}.axial_N", a.name, a.rollers[i].name), "N", QuantityKind::roller_axial, k, r});
+    }
+  }
+  return out;
+}
+
+size_t quantity_count(const Model& model) {
+  size_t count = 0;
+  for (const Axis& a : model.axes) {
+    count += 7;  // the centre's six components and the drive
+    for (const Roller& r : a.rollers) count += r.has_axial ? 2 : 1;
+  }
+  return count;
+}
+
+const double& quantity_ref(const LoadQuantity& q, const Data& data) {
+  GANTRY_THROW_UNLESS(q.axis >= 0 && static_cast<size_t>(q.axis) < data.axis.size(), "the quantity's axis is not in data");
+  const AxisLoads& a = data.axis[static_cast<size_t>(q.axis)];
+  const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
+  GANTRY_THROW_UNLESS(roller ? q.index >= 0 && static_cast<size_t>(q.index) < a.rollers.size() : q.index >= 0 && q.index < 3,
+                      "the quantity's component or roller is not in data");
+  switch (q.kind) {
+    case QuantityKind::centre_force:
+      return a.centre_load_W.force[q.index];
+    case QuantityKind::centre_moment:
+      return a.centre_load_W.moment[q.index];
+    case QuantityKind::drive:
+      return a.drive;
+    case QuantityKind::roller_radial:
+      return a.rollers[static_cast<size_t>(q.index)].radial_N;
+    case QuantityKind::roller_axial:
+      break;
+  }
+  return a.rollers[static_cast<size_t>(q.index)].axial_N;
+}
+
+}  // namespace gantry
