@@ -74,6 +74,11 @@ add_library(gantry_loads
   src/loads/paper_method.cpp
   src/loads/paper_input.cpp
   src/loads/envelope.cpp
+  src/loads/envelope/plan.cpp
+  src/loads/envelope/series.cpp
+  src/loads/envelope/affine_search.cpp
+  src/loads/envelope/roller_search.cpp
+  src/loads/envelope/sweep.cpp
   src/cli/cli_state.cpp
   src/cli/output.cpp
   src/cli/envelope_output.cpp

@@ -1,0 +1,340 @@
+#include "search.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gantry/loads/roller_solver.hpp"
+
+namespace gantry::envelope_detail {
+
+namespace {
+
+Vector6 unscaled(Vector6 b, double length) {
+  b.tail<3>() *= length;
+  return b;
+}
+
+// The reactions at one scaled right-hand side: the piece whose inequalities hold, or the solver
+// where rounding leaves none (or the load cannot be balanced). This scans the pieces itself
+// rather than calling solve_roller_reactions with a hint: on the FP 4 that made the whole
+// envelope 30 % slower (0.69 -> 1.0 ms), the corners of a box being spread over few pieces.
+RollerVector reactions_at(const RollerSystem& sys, const std::vector<RollerPiece>& pieces, const Vector6& bs,
+                          bool& balanced, int& piece) {
+  const double tol = 1e-12 * bs.norm();
+  for (size_t pi = 0; pi < pieces.size(); ++pi) {
+    const RollerPiece& pc = pieces[pi];
+    if (!pc.spans) continue;
+    bool holds = true;
+    for (size_t g = 0; g < pc.ineq.size() && holds; ++g) holds = pc.ineq[g].dot(bs) >= -tol * pc.ineq_norm[g];
+    if (!holds) continue;
+    RollerVector x = RollerVector::Zero(sys.A.cols());
+    const Eigen::VectorXd xf = pc.P * bs;
+    for (size_t c = 0; c < pc.cols.size(); ++c)
+      x[pc.cols[c]] = std::max(xf[static_cast<Eigen::Index>(c)], sys.unilateral[pc.cols[c]] ? 0.0 : -kInf);
+    // a piece holds only for a load the rollers balance
+    if ((sys.A * x - bs).norm() <= 1e-9 * bs.norm() + 1e-12) {
+      balanced = true;
+      piece = static_cast<int>(pi);
+      return x;
+    }
+  }
+  const RollerSolution sol = solve_roller_reactions(sys, unscaled(bs, sys.length_scale));
+  balanced = sol.balanced;
+  piece = -1;
+  return sol.x;
+}
+}  // namespace
+
+namespace {
+
+// The search of one roller axis in one case, step by step: the dimensions its guide load depends
+// on and a bound on its variation over the angles (set up once), then per box its corners, the
+// reactions attained there, the bounds of the pieces that can hold in it, and its split.
+class RollerSearch {
+ public:
+  RollerSearch(const Model& model, const Plan& p, const Series& ser, int cs, int ri, const std::vector<RollerPiece>& pieces,
+               std::vector<RollerObjective>& obj)
+      : model_(model),
+        p_(p),
+        ser_(ser),
+        cs_(cs),
+        ri_(ri),
+        n_(model.n_axes()),
+        k_(p.roller_axes[ri]),
+        sys_(model.axes[k_].guide),
+        len_(sys_.length_scale),
+        nu_(static_cast<int>(sys_.A.cols())),
+        m_(p.angles.size()),
+        pieces_(pieces),
+        obj_(obj) {
+    find_relevant_dims();
+    bound_angle_rates();
+    corner_.resize(nc_);
+    tc_.resize(m_), t_.resize(nr_);
+    ub_.resize(nu_), lb_.resize(nu_);
+  }
+
+  struct Box {
+    std::vector<double> t0, t1;  // normalised coordinates [0, 1] of the relevant dimensions
+    std::vector<double> lo, hi;  // angles
+  };
+
+  Box root() const {
+    Box b;
+    b.t0.assign(nr_, 0.0);
+    b.t1.assign(nr_, 1.0);
+    for (const AngleDim& a : p_.angles) {
+      const double ref = clamp_ref(a.lo, a.hi);  // without angle dependence, any angle will do
+      b.lo.push_back(angle_dep_ ? a.lo : ref);
+      b.hi.push_back(angle_dep_ ? a.hi : ref);
+    }
+    return b;
+  }
+
+  // Examines box b: true when it must be split (its bounds are not within the tolerance of the
+  // attained values), after which split_box gives its halves.
+  bool examine(const Box& b, double rel_tol, bool last) {
+    ++boxes_;
+    const double dtheta = corners(b);
+    // all corners in one piece: so is their convex hull (a piece's region is convex), where the
+    // reactions are linear and their extremes are at the corners, just counted
+    if (attain_at_corners(b, dtheta == 0)) return false;
+    bound_by_pieces(dtheta);
+    bool split = false;
+    const double tol = rel_tol * bscale_ * 10 + 1e-12;
+    for (int u = 0; u < nu_; ++u) {
+      if (sys_.unilateral[u]) lb_[u] = std::max(lb_[u], 0.0);
+      split |= ub_[u] > obj_[u].best_max + tol || lb_[u] < obj_[u].best_min - tol;
+    }
+    if (split && !last) return true;
+    for (int u = 0; u < nu_; ++u) {
+      obj_[u].bound_max = std::max(obj_[u].bound_max, ub_[u]);
+      obj_[u].bound_min = std::min(obj_[u].bound_min, lb_[u]);
+    }
+    return false;
+  }
+
+  // The halves of the box examine() last saw, split across the dimension along which the
+  // right-hand side moves most.
+  std::pair<Box, Box> split_box(const Box& b) const {
+    double widest = -1;
+    int dim = -1;
+    bool is_angle = false;
+    for (int i = 0; i < nr_; ++i) {
+      double spread = 0;
+      for (int c = 0; c < nc_; ++c)
+        if (!((c >> i) & 1)) spread = std::max(spread, (corner_[c | (1 << i)] - corner_[c]).norm());
+      if (spread > widest) widest = spread, dim = i, is_angle = false;
+    }
+    for (size_t r = 0; r < m_; ++r)
+      if (amp_[r] * (b.hi[r] - b.lo[r]) > widest)
+        widest = amp_[r] * (b.hi[r] - b.lo[r]), dim = static_cast<int>(r), is_angle = true;
+    Box left = b, right = b;
+    if (is_angle)
+      left.hi[dim] = right.lo[dim] = 0.5 * (b.lo[dim] + b.hi[dim]);
+    else
+      left.t1[dim] = right.t0[dim] = 0.5 * (b.t0[dim] + b.t1[dim]);
+    return {left, right};
+  }
+
+  long boxes() const { return boxes_; }
+  bool tipped() const { return tipped_; }
+  const State& tip_state() const { return tip_state_; }
+
+ private:
+  // the box dimensions this axis' guide load depends on (multi-affine: a dimension it does not
+  // vary along at any vertex pair is one it does not depend on anywhere), and the root's vertices
+  // over them, the others low
+  void find_relevant_dims() {
+    for (int c = 0; c < 6; ++c) bscale_ = std::max(bscale_, ser_.scale[guide_rec(n_, ri_, c)] / (c < 3 ? 1.0 : len_));
+    for (size_t i = 0; i < p_.box.size(); ++i) {
+      bool depends = false;
+      for (int v = 0; v < p_.nv && !depends; ++v) {
+        if ((v >> i) & 1) continue;
+        for (int c = 0; c < 6; ++c) {
+          const int j = guide_rec(n_, ri_, c);
+          const int w = v | (1 << i);
+          depends |= ser_.varies[ser_.flag(cs_, v, j)] || ser_.varies[ser_.flag(cs_, w, j)] ||
+                     std::abs(ser_.coef(cs_, v, 0, j) - ser_.coef(cs_, w, 0, j)) >
+                         1e-13 * bscale_ * (c < 3 ? 1.0 : len_);
+        }
+      }
+      if (depends) rel_.push_back(static_cast<int>(i));
+    }
+    nr_ = static_cast<int>(rel_.size());
+    nc_ = 1 << nr_;
+    root_v_.resize(nc_);
+    for (int c = 0; c < nc_; ++c) {
+      int v = 0;
+      for (int i = 0; i < nr_; ++i)
+        if ((c >> i) & 1) v |= 1 << rel_[i];
+      root_v_[c] = v;
+    }
+  }
+
+  // a bound on |d b / d theta_r| (scaled norm) over the root's vertices
+  void bound_angle_rates() {
+    amp_.assign(m_, 0.0);
+    for (int c = 0; c < nc_; ++c) {
+      std::vector<Vector6> per_r(m_, Vector6::Zero());
+      for (int comp = 0; comp < 6; ++comp) {
+        const int j = guide_rec(n_, ri_, comp);
+        if (!ser_.varies[ser_.flag(cs_, root_v_[c], j)]) continue;
+        angle_dep_ = true;
+        for (int h = 0; h < p_.S; ++h)
+          for (size_t r = 0; r < m_; ++r)
+            per_r[r][comp] +=
+                std::abs(ser_.coef(cs_, root_v_[c], h, j)) * std::abs(p_.harmonic[h][r]) / (comp < 3 ? 1.0 : len_);
+      }
+      for (size_t r = 0; r < m_; ++r) amp_[r] = std::max(amp_[r], per_r[r].norm());
+    }
+  }
+
+  // the scaled right-hand sides at the box's corners, at its angles' centre; returns how far
+  // they can move over its angles
+  double corners(const Box& b) {
+    for (size_t r = 0; r < m_; ++r) tc_[r] = 0.5 * (b.lo[r] + b.hi[r]);
+    phases(p_, tc_, ph_);
+    for (int c = 0; c < nc_; ++c)
+      for (int comp = 0; comp < 6; ++comp)
+        corner_[c][comp] = series_value(ser_, cs_, root_v_[c], guide_rec(n_, ri_, comp), ph_) / (comp < 3 ? 1.0 : len_);
+    // corners of the sub-box: the multilinear function restricted one dimension at a time
+    for (int i = 0; i < nr_; ++i)
+      for (int c = 0; c < nc_; ++c) {
+        if ((c >> i) & 1) continue;
+        const Vector6 f0 = corner_[c], f1 = corner_[c | (1 << i)];
+        corner_[c] = f0 + b.t0[i] * (f1 - f0);
+        corner_[c | (1 << i)] = f0 + b.t1[i] * (f1 - f0);
+      }
+    double dtheta = 0;
+    for (size_t r = 0; r < m_; ++r) dtheta += amp_[r] * 0.5 * (b.hi[r] - b.lo[r]);
+    return dtheta;
+  }
+
+  // the configuration of corner c of box b
+  State corner_state(const Box& b, int c) {
+    for (int i = 0; i < nr_; ++i) t_[i] = (c >> i) & 1 ? b.t1[i] : b.t0[i];
+    std::vector<double> x = vertex_x(p_, 0);
+    for (int i = 0; i < nr_; ++i) {
+      const BoxDim& d = p_.box[rel_[i]];
+      x[rel_[i]] = t_[i] >= 1 ? d.hi : t_[i] <= 0 ? d.lo : d.lo + t_[i] * (d.hi - d.lo);
+    }
+    return state_at(model_, p_, cs_, x, tc_);
+  }
+
+  // the reactions at the corners: attained values (each with its configuration), the first tip;
+  // whether all corners lie in one piece (`may_close`: the angles cannot move them)
+  bool attain_at_corners(const Box& b, bool may_close) {
+    int piece0 = -2;
+    bool one_piece = may_close;
+    for (int c = 0; c < nc_; ++c) {
+      bool balanced = true;
+      int piece = -1;
+      const RollerVector x = reactions_at(sys_, pieces_, corner_[c], balanced, piece);
+      if (!balanced && !tipped_) tip_state_ = corner_state(b, c), tipped_ = true;
+      if (piece0 == -2) piece0 = piece;
+      one_piece &= piece >= 0 && piece == piece0;
+      for (int u = 0; u < nu_; ++u) {
+        obj_[u].bound_max = std::max(obj_[u].bound_max, x[u]);
+        obj_[u].bound_min = std::min(obj_[u].bound_min, x[u]);
+      }
+      for (int u = 0; u < nu_; ++u) {
+        if (x[u] > obj_[u].best_max) obj_[u].best_max = x[u], obj_[u].at_max = corner_state(b, c);
+        if (x[u] < obj_[u].best_min) obj_[u].best_min = x[u], obj_[u].at_min = corner_state(b, c);
+      }
+    }
+    return one_piece;
+  }
+
+  // ub, lb: bounds of every reaction from the pieces that can hold somewhere in the box (a
+  // piece whose inequality fails at every corner by more than the angles can move it holds
+  // nowhere in it)
+  void bound_by_pieces(double dtheta) {
+    const double round = 1e-12 * bscale_;
+    std::fill(ub_.begin(), ub_.end(), -kInf);
+    std::fill(lb_.begin(), lb_.end(), kInf);
+    for (const RollerPiece& pc : pieces_) {
+      bool can = true;
+      for (size_t g = 0; g < pc.ineq.size() && can; ++g) {
+        const double margin = pc.ineq_norm[g] * (dtheta + round);
+        double best = -kInf;
+        for (int c = 0; c < nc_ && best < -margin; ++c) best = std::max(best, pc.ineq[g].dot(corner_[c]));
+        can = best >= -margin;
+      }
+      if (!can) continue;
+      std::vector<char> in(nu_, 0);
+      for (size_t r = 0; r < pc.cols.size(); ++r) {
+        const int u = pc.cols[r];
+        in[u] = 1;
+        double hi = -kInf, lo = kInf;
+        for (int c = 0; c < nc_; ++c) {
+          const double v = pc.P.row(static_cast<Eigen::Index>(r)).dot(corner_[c]);
+          hi = std::max(hi, v), lo = std::min(lo, v);
+        }
+        ub_[u] = std::max(ub_[u], hi + pc.row_norm[r] * dtheta);
+        lb_[u] = std::min(lb_[u], lo - pc.row_norm[r] * dtheta);
+      }
+      for (int u = 0; u < nu_; ++u)
+        if (!in[u]) ub_[u] = std::max(ub_[u], 0.0), lb_[u] = std::min(lb_[u], 0.0);
+    }
+  }
+
+  const Model& model_;
+  const Plan& p_;
+  const Series& ser_;
+  const int cs_, ri_, n_, k_;
+  const RollerSystem& sys_;
+  const double len_;
+  const int nu_;
+  const size_t m_;
+  const std::vector<RollerPiece>& pieces_;
+  std::vector<RollerObjective>& obj_;
+  double bscale_ = 0;
+  std::vector<int> rel_, root_v_;
+  int nr_ = 0, nc_ = 1;
+  bool angle_dep_ = false;
+  std::vector<double> amp_;
+  std::vector<Vector6> corner_;
+  std::vector<double> tc_, t_, ub_, lb_;
+  std::vector<Complex> ph_;
+  long boxes_ = 0;
+  bool tipped_ = false;
+  State tip_state_;
+};
+
+}  // namespace
+
+void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs, int ri, double rel_tol,
+                    long max_boxes, const std::vector<RollerPiece>& pieces, std::vector<RollerObjective>& obj,
+                    Envelope& env) {
+  RollerSearch search(model, p, ser, cs, ri, pieces, obj);
+  std::vector<RollerSearch::Box> stack{search.root()};
+  while (!stack.empty()) {
+    const RollerSearch::Box b = stack.back();
+    stack.pop_back();
+    if (!search.examine(b, rel_tol, search.boxes() + 1 >= max_boxes)) continue;
+    auto [left, right] = search.split_box(b);
+    stack.push_back(std::move(left));
+    stack.push_back(std::move(right));
+  }
+  const int k = p.roller_axes[ri];
+  env.boxes += search.boxes();
+  if (search.tipped() &&
+      std::none_of(env.tips.begin(), env.tips.end(), [&](const TipCase& c) { return c.axis == k; }))
+    env.tips.push_back({k, search.tip_state()});
+  if (search.tipped())
+    env.warnings.push_back(
+        fmt::format("the rollers of axis '{}' cannot balance the load in some configurations (the "
+                    "member tips): check the layout with gantry loads",
+                    model.axes[k].name));
+  if (search.boxes() >= max_boxes)
+    env.warnings.push_back(
+        fmt::format("the roller search of axis '{}' stopped at {} boxes: its bounds are wider than "
+                    "the tolerance",
+                    model.axes[k].name, max_boxes));
+}
+
+}  // namespace gantry::envelope_detail
