@@ -53,7 +53,7 @@ add_library(gantry_loads
   src/model/finalize.cpp
   src/model/roller_system.cpp
   src/model/components.cpp
-  src/io/units.cpp
+  src/core/units.cpp
   src/io/toml_reader.cpp
   src/io/scenario.cpp
   src/io/scheme.cpp
@@ -79,10 +79,9 @@ add_library(gantry_loads
   src/loads/envelope/affine_search.cpp
   src/loads/envelope/roller_search.cpp
   src/loads/envelope/sweep.cpp
-  src/cli/cli_state.cpp
-  src/cli/output.cpp
-  src/cli/envelope_output.cpp
-  src/cli/cycle_output.cpp
+  src/present/output.cpp
+  src/present/envelope_output.cpp
+  src/present/cycle_output.cpp
   src/motion/profile.cpp
   src/motion/cycle.cpp
   src/sizing/life.cpp
@@ -93,17 +92,14 @@ add_library(gantry_loads
   src/sizing/drive_search.cpp
   src/sizing/catalog_set.cpp
   src/sizing/size_robot.cpp
-  src/cli/size_output.cpp
-  src/draw/scene.cpp
-  src/draw/scheme.cpp
-  src/report/plots.cpp
-  src/report/report.cpp
+  src/present/size_output.cpp
   ${FP4_CPP}
   ${CATALOGS_CPP})
 add_library(gantry::loads ALIAS gantry_loads)
 target_include_directories(gantry_loads PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY} PkgConfig::CAIRO PkgConfig::PLPLOT)
+set_target_properties(gantry_loads PROPERTIES EXPORT_NAME loads)
+target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY})
 target_include_directories(gantry_loads PRIVATE ${CSV_INCLUDE_DIR})
 target_compile_options(gantry_loads PRIVATE ${GANTRY_WARNINGS})
 # The library never reads errno: without it, sqrt compiles to one instruction with no call on a
@@ -126,9 +122,36 @@ target_compile_features(gantry_loads PUBLIC cxx_std_20)
 target_compile_definitions(gantry_loads PUBLIC
   EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 
-add_executable(gantry apps/gantry/main.cpp)
-target_link_libraries(gantry PRIVATE gantry::loads CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The calculus scheme and the report: their own library, the only one that links cairo and
+# PLplot, so that a user of the load engine does not pull them in.
+add_library(gantry_report
+  src/draw/scene.cpp
+  src/draw/scheme.cpp
+  src/report/plots.cpp
+  src/report/report.cpp)
+add_library(gantry::report ALIAS gantry_report)
+set_target_properties(gantry_report PROPERTIES EXPORT_NAME report)
+target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PLPLOT)
+target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
+
+add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp)
+target_link_libraries(gantry PRIVATE gantry::loads gantry::report CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(gantry PRIVATE ${GANTRY_WARNINGS})
+
+# cmake --install: the headers, both libraries, the command and a CMake package, so that
+# another project finds it with find_package(gantry CONFIG REQUIRED) and links gantry::loads
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS gantry_loads gantry_report EXPORT gantryTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gantry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/gantry DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT gantryTargets NAMESPACE gantry:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gantry)
+configure_package_config_file(cmake/gantryConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gantryConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gantry)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gantryConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gantryConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gantryConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gantry)
 
 if(GANTRY_BUILD_TESTS)
   enable_testing()

@@ -3,15 +3,15 @@ find_package(mujoco REQUIRED)
 
 function(gantry_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gantry::loads GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE gantry::loads gantry::report GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE GANTRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GANTRY_BINARY="$<TARGET_FILE:gantry>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(GoogleTest)
-gantry_test(core_tests core/types_test.cpp)
-gantry_test(io_tests io/units_test.cpp io/scenario_test.cpp)
+gantry_test(core_tests core/types_test.cpp core/units_test.cpp)
+gantry_test(io_tests io/scenario_test.cpp)
 gantry_test(loads_tests loads/roller_solver_test.cpp loads/evaluate_test.cpp loads/paper_method_test.cpp loads/paper_input_test.cpp loads/fp4_reference_test.cpp loads/envelope_test.cpp loads/body_loads_test.cpp loads/preconditions_test.cpp)
 gantry_test(motion_tests motion/profile_test.cpp motion/cycle_test.cpp)
 gantry_test(property_tests property/property_test.cpp)
@@ -25,3 +25,8 @@ gantry_test(report_tests report/report_test.cpp)
 target_link_libraries(report_tests PRIVATE PkgConfig::CAIRO)
 gantry_test(cli_tests cli/cli_test.cpp)
 add_dependencies(cli_tests gantry)
+# cmake --install, then a consumer project built against the installed package
+add_test(NAME install_consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_work ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" ${CMAKE_BUILD_TYPE})
+set_tests_properties(install_consumer PROPERTIES PASS_REGULAR_EXPRESSION "O3 My = 2318\\.3 N\\*m" TIMEOUT 600)

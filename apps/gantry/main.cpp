@@ -10,7 +10,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli_state.hpp"
+#include "gantry/draw/scheme.hpp"
 #include "gantry/gantry.hpp"
+#include "gantry/report/report.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "gantry/core/error.hpp"
 #include "gantry/core/types.hpp"
-#include "gantry/io/units.hpp"
+#include "gantry/core/units.hpp"
 
 namespace gantry::io {
 

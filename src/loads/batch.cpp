@@ -187,8 +187,9 @@ void evaluate_rows(const Model& model, const StateRows& rows, BatchWorkspace& wo
   const size_t n = model.axes.size(), nq = w.quantities.size();
   GANTRY_THROW_UNLESS(w.data.axis.size() == n && w.source.size() == quantity_count(model),
                       "the batch workspace was made for another model");
-  GANTRY_THROW_UNLESS(rows.count == 0 || (rows.q && rows.v && rows.a), "the states' positions, velocities and "
-                                                                          "accelerations are needed");
+  GANTRY_THROW_UNLESS(rows.count == 0 || (rows.q && rows.v && rows.a),
+                      "the states' positions, velocities and "
+                      "accelerations are needed");
   stats.least.assign(nq, kInf);
   stats.highest.assign(nq, 0.0);
   stats.tip_state.assign(n, -1);
@@ -201,10 +202,9 @@ void evaluate_rows(const Model& model, const StateRows& rows, BatchWorkspace& wo
   const bool by_four = unchecked::evaluate_x4_pays_off();
   for (; by_four && i + 4 <= rows.count; i += 4) {
     for (size_t l = 0; l < 4; ++l) read_state(model, rows, i + l, w.state);  // the checks only
-    const bool same_payload =
-        rows.payload == nullptr || ((rows.payload[i] != 0) == (rows.payload[i + 1] != 0) &&
-                                    (rows.payload[i] != 0) == (rows.payload[i + 2] != 0) &&
-                                    (rows.payload[i] != 0) == (rows.payload[i + 3] != 0));
+    const bool same_payload = rows.payload == nullptr || ((rows.payload[i] != 0) == (rows.payload[i + 1] != 0) &&
+                                                          (rows.payload[i] != 0) == (rows.payload[i + 2] != 0) &&
+                                                          (rows.payload[i] != 0) == (rows.payload[i + 3] != 0));
     if (!same_payload) {
       for (size_t l = 0; l < 4; ++l) {
         read_state(model, rows, i + l, w.state);

@@ -46,11 +46,13 @@ size_t quantity_count(const Model& model) {
 }
 
 const double& quantity_ref(const LoadQuantity& q, const Data& data) {
-  GANTRY_THROW_UNLESS(q.axis >= 0 && static_cast<size_t>(q.axis) < data.axis.size(), "the quantity's axis is not in data");
+  GANTRY_THROW_UNLESS(q.axis >= 0 && static_cast<size_t>(q.axis) < data.axis.size(),
+                      "the quantity's axis is not in data");
   const AxisLoads& a = data.axis[static_cast<size_t>(q.axis)];
   const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
-  GANTRY_THROW_UNLESS(roller ? q.index >= 0 && static_cast<size_t>(q.index) < a.rollers.size() : q.index >= 0 && q.index < 3,
-                      "the quantity's component or roller is not in data");
+  GANTRY_THROW_UNLESS(
+      roller ? q.index >= 0 && static_cast<size_t>(q.index) < a.rollers.size() : q.index >= 0 && q.index < 3,
+      "the quantity's component or roller is not in data");
   switch (q.kind) {
     case QuantityKind::centre_force:
       return a.centre_load_W.force[q.index];

@@ -139,7 +139,6 @@ void reserve_large(std::vector<T>& v, size_t n) {
 #endif
 }
 
-
 // The sample times of a history: every 1/rate from 0, and the plan's end where it falls between.
 void sample_times(const CyclePlan& plan, double rate_Hz, std::vector<double>& t) {
   const double dt = 1 / rate_Hz;
@@ -210,7 +209,6 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
   }
   return s;
 }
-
 
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz) {
   LoadHistory h;

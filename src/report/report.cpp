@@ -5,8 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "gantry/cli/envelope_output.hpp"
-#include "gantry/cli/output.hpp"
+#include "gantry/present/envelope_output.hpp"
+#include "gantry/present/output.hpp"
 #include "gantry/draw/scheme.hpp"
 #include "gantry/loads/envelope.hpp"
 #include "gantry/loads/evaluate.hpp"

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "gantry/io/units.hpp"
+#include "gantry/core/units.hpp"
 
 namespace gantry {
 namespace {

@@ -150,25 +150,26 @@ void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& sp
   const double cap = 1000 * std::max(axis.a_max, axis.d_max);
   // speeding up in + (the largest load, the motor driving) and in - (the smallest load)
   const double up_pos = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count + friction; }, 1,
-      1, cap);
+      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count + friction; }, 1, 1,
+      cap);
   const double up_neg = reachable_acceleration(
       model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count - friction; }, -1,
       -1, cap);
   // braking from + (the smallest load) and from - (the largest)
   const double down_pos = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count + friction; }, 1,
-      -1, cap);
+      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count + friction; }, 1, -1,
+      cap);
   const double down_neg = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count - friction; }, -1,
-      1, cap);
+      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count - friction; }, -1, 1,
+      cap);
   const auto reach = [&](const char* name, double pos, double neg, double limit, const char* what) {
     const double a = std::min(pos, neg);
     ComponentCheck c = lower(name, a, limit, accel_unit);
     c.governing = pos <= neg ? env_drive.max.at : env_drive.min.at;
     c.note = fmt::format(
         "this train allows {}{:.4g} {} {} at the worst pose (the envelope's extreme drive load, payload included{})",
-        a >= cap ? "at least " : "", a, accel_unit, what, linear ? ", the cycle's largest friction against the motion" : "");
+        a >= cap ? "at least " : "", a, accel_unit, what,
+        linear ? ", the cycle's largest friction against the motion" : "");
     motor.checks.push_back(c);
   };
   reach("a_max_reachable", up_pos, up_neg, axis.a_max, "speeding up");

@@ -69,9 +69,9 @@ double resolution_at_axis(long counts_per_rev, const Transmission& t) {
 }
 
 double permissible_rack_force(const RackRating& r) {
-  GANTRY_THROW_UNLESS(r.table_force > 0 && r.application_factor > 0 && r.safety > 0 && r.life_factor > 0 &&
-                          r.load_distribution > 0,
-                      "a rack rating needs a table force and factors > 0");
+  GANTRY_THROW_UNLESS(
+      r.table_force > 0 && r.application_factor > 0 && r.safety > 0 && r.life_factor > 0 && r.load_distribution > 0,
+      "a rack rating needs a table force and factors > 0");
   return r.table_force / (r.application_factor * r.safety * r.life_factor * r.load_distribution);
 }
 

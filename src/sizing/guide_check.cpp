@@ -66,10 +66,10 @@ std::vector<ComponentVerdict> check_guide(const Model& model, int k, const Guide
                                      "tips): expected rollers that hold the load both ways, or a wider layout"));
   if (k < static_cast<int>(history.tip_sample.size()) && history.tip_sample[k] >= 0) {
     const auto i = static_cast<size_t>(history.tip_sample[k]);
-    layout.checks.push_back(failed(
-        "holds_load_in_cycle", sizing_detail::history_state(history, n, i),
-        fmt::format("the rollers cannot balance the guide load at t = {:.3f} s of the cycle (the member tips)",
-                    history.t[i])));
+    layout.checks.push_back(
+        failed("holds_load_in_cycle", sizing_detail::history_state(history, n, i),
+               fmt::format("the rollers cannot balance the guide load at t = {:.3f} s of the cycle (the member tips)",
+                           history.t[i])));
   }
   if (!layout.checks.empty()) out.push_back(std::move(layout));
   for (const Roller& roller : axis.rollers) {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gantry/core/error.hpp"
-#include "gantry/io/units.hpp"
+#include "gantry/core/units.hpp"
 #include "gantry/model/components.hpp"
 
 namespace gantry {

@@ -1,11 +1,11 @@
-#include "search.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
+
+#include "search.hpp"
 
 namespace gantry::envelope_detail {
 

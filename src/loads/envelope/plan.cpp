@@ -1,5 +1,3 @@
-#include "search.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <limits>
 
 #include "gantry/core/error.hpp"
+#include "search.hpp"
 
 namespace gantry::envelope_detail {
 

@@ -1,5 +1,3 @@
-#include "search.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <limits>
 
 #include "gantry/loads/roller_solver.hpp"
+#include "search.hpp"
 
 namespace gantry::envelope_detail {
 
@@ -55,8 +54,8 @@ namespace {
 // reactions attained there, the bounds of the pieces that can hold in it, and its split.
 class RollerSearch {
  public:
-  RollerSearch(const Model& model, const Plan& p, const Series& ser, int cs, int ri, const std::vector<RollerPiece>& pieces,
-               std::vector<RollerObjective>& obj)
+  RollerSearch(const Model& model, const Plan& p, const Series& ser, int cs, int ri,
+               const std::vector<RollerPiece>& pieces, std::vector<RollerObjective>& obj)
       : model_(model),
         p_(p),
         ser_(ser),
@@ -157,9 +156,9 @@ class RollerSearch {
         for (int c = 0; c < 6; ++c) {
           const int j = guide_rec(n_, ri_, c);
           const int w = v | (1 << i);
-          depends |= ser_.varies[ser_.flag(cs_, v, j)] || ser_.varies[ser_.flag(cs_, w, j)] ||
-                     std::abs(ser_.coef(cs_, v, 0, j) - ser_.coef(cs_, w, 0, j)) >
-                         1e-13 * bscale_ * (c < 3 ? 1.0 : len_);
+          depends |=
+              ser_.varies[ser_.flag(cs_, v, j)] || ser_.varies[ser_.flag(cs_, w, j)] ||
+              std::abs(ser_.coef(cs_, v, 0, j) - ser_.coef(cs_, w, 0, j)) > 1e-13 * bscale_ * (c < 3 ? 1.0 : len_);
         }
       }
       if (depends) rel_.push_back(static_cast<int>(i));
@@ -322,8 +321,7 @@ void search_rollers(const Model& model, const Plan& p, const Series& ser, int cs
   }
   const int k = p.roller_axes[ri];
   env.boxes += search.boxes();
-  if (search.tipped() &&
-      std::none_of(env.tips.begin(), env.tips.end(), [&](const TipCase& c) { return c.axis == k; }))
+  if (search.tipped() && std::none_of(env.tips.begin(), env.tips.end(), [&](const TipCase& c) { return c.axis == k; }))
     env.tips.push_back({k, search.tip_state()});
   if (search.tipped())
     env.warnings.push_back(

@@ -66,7 +66,8 @@ inline double clamp_ref(double lo, double hi) { return std::clamp(0.0, lo, hi); 
 void check_structure(const Model& model);
 Plan make_plan(const Model& model);
 // A point of the search: a case, box coordinates and angles.
-State state_at(const Model& model, const Plan& p, int c, const std::vector<double>& x, const std::vector<double>& theta);
+State state_at(const Model& model, const Plan& p, int c, const std::vector<double>& x,
+               const std::vector<double>& theta);
 std::vector<double> vertex_x(const Plan& p, int v);
 std::vector<double> reference_angles(const Plan& p);
 

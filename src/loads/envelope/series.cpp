@@ -1,5 +1,3 @@
-#include "search.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,6 +8,7 @@
 #include "gantry/loads/centre_loads.hpp"
 #include "gantry/loads/distribution.hpp"
 #include "gantry/loads/kinematics.hpp"
+#include "search.hpp"
 
 namespace gantry::envelope_detail {
 
@@ -30,6 +29,37 @@ void record(const Model& model, const Plan& p, const State& s, Data& data, doubl
     if (ri < static_cast<int>(p.roller_axes.size()) && p.roller_axes[ri] == k) {
       for (int c = 0; c < 6; ++c) out[guide_rec(n, ri, c)] = b[c];
       ++ri;
+    }
+  }
+}
+
+// The coefficients of every record at (case cs, vertex v) from its samples over the angle grid
+// (raw[s * n_rec + j]): a record whose samples agree keeps its mean only.
+void fit_series(const Plan& p, int cs, int v, const double* raw, Series& ser) {
+  for (int j = 0; j < p.n_rec; ++j) {
+    double lo = kInf, hi = -kInf, mean = 0;
+    for (int s = 0; s < p.S; ++s) {
+      const double f = raw[s * p.n_rec + j];
+      lo = std::min(lo, f), hi = std::max(hi, f), mean += f;
+      ser.scale[j] = std::max(ser.scale[j], std::abs(f));
+    }
+    mean /= p.S;
+    ser.mean[ser.flag(cs, v, j)] = mean;
+    if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) continue;
+    ser.varies[ser.flag(cs, v, j)] = 1;
+    ser.any_varies[static_cast<size_t>(cs) * p.n_rec + j] = 1;
+    ser.first[ser.flag(cs, v, j)] = static_cast<int>(ser.pool.size());
+    ser.pool.resize(ser.pool.size() + p.S);
+    // discrete Fourier transform on the tensor grid: exact for degree <= K (no aliasing)
+    for (int h = 0; h < p.S; ++h) {
+      Complex sum = 0;
+      for (int s = 0; s < p.S; ++s) {
+        double phase = 0;
+        for (size_t r = 0; r < p.angles.size(); ++r)
+          phase -= kTwoPi * p.harmonic[h][r] * p.sample[s][r] / (2 * p.angles[r].K + 1);
+        sum += raw[s * p.n_rec + j] * Complex(std::cos(phase), std::sin(phase));
+      }
+      ser.pool[static_cast<size_t>(ser.first[ser.flag(cs, v, j)]) + h] = sum / static_cast<double>(p.S);
     }
   }
 }
@@ -102,37 +132,8 @@ void sample_series(const Model& model, const Plan& p, Envelope& env, Series& ser
         }
       }
     }
-    for (int v = 0; v < p.nv; ++v) {
-      const double* rawv = &all[static_cast<size_t>(v) * p.S * p.n_rec];
-      const auto raw_at = [&](size_t idx) { return rawv[idx]; };
-      for (int j = 0; j < p.n_rec; ++j) {
-        double lo = kInf, hi = -kInf, mean = 0;
-        for (int s = 0; s < p.S; ++s) {
-          const double f = raw_at(s * p.n_rec + j);
-          lo = std::min(lo, f), hi = std::max(hi, f), mean += f;
-          ser.scale[j] = std::max(ser.scale[j], std::abs(f));
-        }
-        mean /= p.S;
-        const int csi = static_cast<int>(cs);
-        ser.mean[ser.flag(csi, v, j)] = mean;
-        if (hi - lo <= 1e-12 * std::max(std::abs(lo), std::abs(hi))) continue;
-        ser.varies[ser.flag(csi, v, j)] = 1;
-        ser.any_varies[cs * p.n_rec + j] = 1;
-        ser.first[ser.flag(csi, v, j)] = static_cast<int>(ser.pool.size());
-        ser.pool.resize(ser.pool.size() + p.S);
-        // discrete Fourier transform on the tensor grid: exact for degree <= K (no aliasing)
-        for (int h = 0; h < p.S; ++h) {
-          Complex sum = 0;
-          for (int s = 0; s < p.S; ++s) {
-            double phase = 0;
-            for (size_t r = 0; r < p.angles.size(); ++r)
-              phase -= kTwoPi * p.harmonic[h][r] * p.sample[s][r] / (2 * p.angles[r].K + 1);
-            sum += raw_at(s * p.n_rec + j) * Complex(std::cos(phase), std::sin(phase));
-          }
-          ser.pool[static_cast<size_t>(ser.first[ser.flag(csi, v, j)]) + h] = sum / static_cast<double>(p.S);
-        }
-      }
-    }
+    for (int v = 0; v < p.nv; ++v)
+      fit_series(p, static_cast<int>(cs), v, &all[static_cast<size_t>(v) * p.S * p.n_rec], ser);
   }
 }
 

@@ -1,11 +1,11 @@
-#include "gantry/cli/cli_state.hpp"
+#include "cli_state.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "gantry/io/units.hpp"
+#include "gantry/core/units.hpp"
 
 namespace gantry {
 namespace {

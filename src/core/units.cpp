@@ -1,4 +1,4 @@
-#include "gantry/io/units.hpp"
+#include "gantry/core/units.hpp"
 
 #include <fmt/format.h>
 

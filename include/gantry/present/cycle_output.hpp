@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "gantry/cli/output.hpp"
+#include "gantry/present/output.hpp"
 #include "gantry/motion/cycle.hpp"
 
 namespace gantry {

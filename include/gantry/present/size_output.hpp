@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "gantry/cli/output.hpp"
+#include "gantry/present/output.hpp"
 #include "gantry/sizing/size_robot.hpp"
 
 namespace gantry {

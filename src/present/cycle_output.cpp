@@ -1,4 +1,4 @@
-#include "gantry/cli/cycle_output.hpp"
+#include "gantry/present/cycle_output.hpp"
 
 #include <fmt/format.h>
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "gantry/cli/output.hpp"
+#include "gantry/present/output.hpp"
 #include "gantry/loads/envelope.hpp"
 
 namespace gantry {

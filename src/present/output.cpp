@@ -1,4 +1,4 @@
-#include "gantry/cli/output.hpp"
+#include "gantry/present/output.hpp"
 
 #include <fmt/format.h>
 

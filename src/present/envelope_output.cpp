@@ -1,4 +1,4 @@
-#include "gantry/cli/envelope_output.hpp"
+#include "gantry/present/envelope_output.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
-// Tests of include/gantry/io/units.hpp: parse_quantity, parse_quantity_as, describe.
-#include "gantry/io/units.hpp"
+// Tests of include/gantry/core/units.hpp: parse_quantity, parse_quantity_as, describe.
+#include "gantry/core/units.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "gantry/cli/size_output.hpp"
+#include "gantry/present/size_output.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "gantry/cli/envelope_output.hpp"
+#include "gantry/present/envelope_output.hpp"
 #include "json_parts.hpp"
 
 namespace gantry {
