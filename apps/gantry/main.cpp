@@ -32,7 +32,7 @@ void emit(const std::string& text, const std::string& output) {
     gantry::write_file_atomically(output, text);
 }
 
-// the shipped catalogs with a user's directory, when an axis names components (issue 6's warning on
+// the shipped catalogs with a user's directory, when an axis names components (the warning on
 // accelerations that the named drive train cannot give needs them)
 bool names_components(const gantry::Model& model) {
   for (const gantry::Axis& a : model.axes)

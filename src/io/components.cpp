@@ -1,5 +1,5 @@
 // [axis.guide], [axis.pinion], [axis.gearbox], [axis.motor], [axis.encoder], [axis.servo_drive]:
-// the components an axis names for sizing, by catalog id or with inline ratings (issue 4's keys,
+// the components an axis names for sizing, by catalog id or with inline ratings (the keys of
 // docs/input-format.md). The ratings are checked here against the catalog schema of their kind, so
 // that an inline motor and a catalog row carry the same columns.
 #include <fmt/format.h>

@@ -1,8 +1,8 @@
 // The warm start of solve_roller_reactions: whether the rollers' last piece still holds at a new
 // load, and its reactions if so. Private to the library, and inline so that distribute_loads'
 // clones (unchecked.hpp) take it in whole: the load then stays in registers from the drive split
-// to the roller maps, instead of crossing a call through memory (perf showed the CPU waiting on
-// 16-byte loads of a load stored 8 bytes at a time).
+// to the roller maps, instead of crossing a call through memory (where a 16-byte load waits
+// on a load stored 8 bytes at a time).
 #pragma once
 
 #include <cmath>
@@ -32,7 +32,7 @@ GANTRY_HOT_INLINE double unbalanced_part(const RollerSystem& s, const double* b)
 
 // the load with its moments divided by the layout's lever (multiplied by its inverse, kept with
 // the system: a division's latency sat on this path), so that one tolerance serves all six rows,
-// and its squared norm (the warm start's tests need no square root, whose latency perf showed on
+// and its squared norm (the warm start's tests need no square root, whose latency would sit on
 // this path too)
 struct ScaledLoad {
   double b[6];

@@ -259,8 +259,9 @@ Errors crosscheck(const Case& c) {
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     const double com_err = (body_com_W(model, data, static_cast<int>(b)) - mj.com[b]).norm() / L;
     e.com = std::max(e.com, com_err);
-    EXPECT_LT(com_err, kTol) << c.label << " body " << b << ": mass centre ours (" << body_com_W(model, data, static_cast<int>(b)).transpose()
-                             << ") vs xipos (" << mj.com[b].transpose() << ")";
+    EXPECT_LT(com_err, kTol) << c.label << " body " << b << ": mass centre ours ("
+                             << body_com_W(model, data, static_cast<int>(b)).transpose() << ") vs xipos ("
+                             << mj.com[b].transpose() << ")";
   }
   return e;
 }

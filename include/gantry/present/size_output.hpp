@@ -1,4 +1,4 @@
-// Presentation of a sizing: a readable table of the verdicts, or JSON with stable keys (issue 4's
+// Presentation of a sizing: a readable table of the verdicts, or JSON with stable keys (a
 // contract: scenario, verdict, axes.<axis>.{verdict, governing, components[{kind, id, checks[{check,
 // value, limit, unit, margin, pass, case}]}]}, candidates.<axis>[{rank, motor, gearbox, pinion,
 // margin}]), SI units as the unit keys say.

@@ -1,0 +1,101 @@
+// The distribution of a centre's load on the drive and the rollers (distribution.cpp): the
+// equilibrium of every roller set of the FP 4 in every sense case, a mixed layout, the drive's
+// line of action, and a symmetric layout's equal shares.
+#include "gantry/loads/distribution.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gantry/loads/evaluate.hpp"
+#include "support/models.hpp"
+
+namespace gantry {
+namespace {
+
+using testing::expect_equilibrium;
+using testing::ReferenceModel;
+using testing::vertical_slide;
+
+TEST_F(ReferenceModel, EveryRollerSetIsInEquilibriumInEverySenseCase) {
+  Data d(model);
+  for (int mask = 0; mask < 81; ++mask) {
+    State s = State::rest(model);
+    int code = mask;
+    for (int k = 0; k < 4; ++k, code /= 3) s.a[k] = (code % 3 - 1) * model.axes[k].a_max;
+    s.q[2] = 0.6;
+    s.q[1] = -1.0;
+    evaluate_loads(model, s, d);
+    expect_equilibrium(model, d);
+    for (int k = 0; k < model.n_axes(); ++k) EXPECT_TRUE(d.axis[k].balanced);
+  }
+}
+
+// A vertical slide on four cam followers pressing along X and two bilateral carriages along Y
+// that also take an axial load along X: the rollers' unknowns are not (radial, axial) pairs
+// throughout, which distribute_loads reads back by another path than the FP 4's.
+TEST(Distribution, MixedRollerLayoutIsInEquilibrium) {
+  Model m = vertical_slide(40);
+  Axis& z = m.axes[0];
+  for (const double height : {-0.2, 0.2})
+    for (const double side : {1.0, -1.0}) {
+      Roller r;
+      r.name = "C" + std::to_string(z.rollers.size());
+      r.p_OR = {side * 0.05, 0, height};
+      r.radial = {-side, 0, 0};  // pressing towards the slide
+      z.rollers.push_back(r);
+    }
+  for (const double height : {-0.2, 0.2}) {
+    Roller r;
+    r.name = "K" + std::to_string(z.rollers.size());
+    r.p_OR = {0.05, 0.04, height};
+    r.radial = Vector3::UnitY();
+    r.has_axial = true;
+    r.axial = Vector3::UnitX();
+    r.bilateral = true;
+    z.rollers.push_back(r);
+  }
+  finalize_model(m);
+  ASSERT_FALSE(m.axes[0].guide.every_roller_axial);
+  Data d(m);
+  for (const double a : {-2.0, 0.0, 2.0}) {
+    State s = State::rest(m);
+    s.a[0] = a;
+    evaluate_loads(m, s, d);
+    ASSERT_TRUE(d.axis[0].balanced);
+    expect_equilibrium(m, d);
+    for (size_t i = 0; i < 4; ++i) {
+      EXPECT_GE(d.axis[0].rollers[i].radial_N, 0) << i;  // a cam follower only pushes
+      EXPECT_EQ(d.axis[0].rollers[i].axial_N, 0) << i;   // and has no axial load
+      EXPECT_EQ(d.axis[0].rollers[i].lift_off, d.axis[0].rollers[i].radial_N <= 1e-6) << i;
+    }
+  }
+}
+
+TEST_F(ReferenceModel, DriveOffsetMovesMomentFromGuidesToDrive) {
+  // paper notes 4.7: a vertical rack on the column axis (x_d = e) carries e * sum W, so the guide
+  // moment M_Y drops by e * F_drive
+  Model offset = model;
+  offset.axes[2].drive.p_OD = {0.12, 0, 0};
+  finalize_model(offset);
+  State s = State::rest(model);
+  Data d0(model), d1(offset);
+  evaluate_loads(model, s, d0);
+  evaluate_loads(offset, s, d1);
+  EXPECT_NEAR(d1.axis[2].guide_load_W.moment.y(), d0.axis[2].guide_load_W.moment.y() - 0.12 * d0.axis[2].drive, 1e-9);
+  expect_equilibrium(offset, d1);
+}
+
+TEST_F(ReferenceModel, SymmetricLayoutSharesACentredLoadEqually) {
+  // gravity only, the carriage's axis-1 load with the column on the beam's middle (o = 0) and no
+  // X eccentricity: T9..T12 share equally only when M_X = M_Y = 0, so check the identity directly
+  Model sym = model;
+  for (Body& b : sym.bodies) b.com.x() = 0, b.com.y() = 0;
+  finalize_model(sym);
+  Data d(sym);
+  evaluate_loads(sym, State::rest(sym), d);
+  const AxisLoads& x = d.axis[0];
+  ASSERT_NEAR(x.centre_load_W.moment.head<2>().norm(), 0, 1e-9);
+  for (const RollerLoad& r : x.rollers) EXPECT_NEAR(r.radial_N, -x.centre_load_W.force.z() / 4, 1e-9);
+}
+
+}  // namespace
+}  // namespace gantry

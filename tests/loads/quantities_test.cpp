@@ -1,0 +1,62 @@
+// The reported quantities: their order and names (the JSON keys' paths), their count without
+// formatting, and that each one reads its own place in Data.
+#include "gantry/loads/quantities.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gantry/io/scenario.hpp"
+#include "gantry/loads/evaluate.hpp"
+
+namespace gantry {
+namespace {
+
+TEST(Quantities, TheFp4sFiftyTwoInTheirOrder) {
+  const Model m = load_reference();
+  const std::vector<LoadQuantity> q = load_quantities(m);
+  // 4 axes x 6 centre components, 4 drives, 12 rollers with (radial, axial): 24 + 4 + 24
+  ASSERT_EQ(q.size(), 52u);
+  EXPECT_EQ(quantity_count(m), 52u);
+  EXPECT_EQ(q[0].name, "centres.X.force_N.x");
+  EXPECT_EQ(q[5].name, "centres.X.moment_Nm.z");
+  EXPECT_EQ(q[5].unit, "N*m");
+  EXPECT_EQ(q[24].name, "drives.X.force_N");
+  EXPECT_EQ(q[27].name, "drives.C.torque_Nm");
+  EXPECT_EQ(q[27].unit, "N*m");
+  EXPECT_EQ(q[28].kind, QuantityKind::roller_radial);
+}
+
+TEST(Quantities, EachReadsItsOwnPlace) {
+  const Model m = load_reference();
+  Data d(m);
+  State s = State::rest(m);
+  for (int k = 0; k < m.n_axes(); ++k) s.a[static_cast<size_t>(k)] = m.axes[static_cast<size_t>(k)].a_max;
+  evaluate_loads(m, s, d);
+  for (const LoadQuantity& q : load_quantities(m)) {
+    const AxisLoads& a = d.axis[static_cast<size_t>(q.axis)];
+    double expected = 0;
+    switch (q.kind) {
+      case QuantityKind::centre_force:
+        expected = a.centre_load_W.force[q.index];
+        break;
+      case QuantityKind::centre_moment:
+        expected = a.centre_load_W.moment[q.index];
+        break;
+      case QuantityKind::drive:
+        expected = a.drive;
+        break;
+      case QuantityKind::roller_radial:
+        expected = a.rollers[static_cast<size_t>(q.index)].radial_N;
+        break;
+      case QuantityKind::roller_axial:
+        expected = a.rollers[static_cast<size_t>(q.index)].axial_N;
+        break;
+    }
+    EXPECT_EQ(quantity_value(q, d), expected) << q.name;
+  }
+  LoadQuantity bad = load_quantities(m).back();
+  bad.index = 99;
+  EXPECT_THROW(quantity_value(bad, d), PreconditionError);
+}
+
+}  // namespace
+}  // namespace gantry

@@ -1,0 +1,55 @@
+// Models that several tests share: a vertical slide with one body, the FP 4 reference as a
+// fixture, and the equilibrium of an evaluation's rollers, drive and centre load.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include "gantry/io/scenario.hpp"
+#include "gantry/loads/data.hpp"
+#include "gantry/model/finalize.hpp"
+
+namespace gantry::testing {
+
+// a vertical axis Z (1 m/s, 2 m/s^2) carrying one body of `mass` at (0.3, 0, -1) m, no rollers
+inline Model vertical_slide(double mass) {
+  Model m;
+  Axis z;
+  z.name = "Z";
+  z.direction = Vector3::UnitZ();
+  z.v_max = 1, z.a_max = 2, z.d_max = 2;
+  m.axes.push_back(z);
+  Body b;
+  b.name = "b";
+  b.mass = mass;
+  b.com = {0.3, 0, -1};
+  m.bodies.push_back(b);
+  finalize_model(m);
+  return m;
+}
+
+class ReferenceModel : public ::testing::Test {
+ protected:
+  Model model = load_reference();
+};
+
+// the roller reactions, the drive and the centre load are in equilibrium, to 1e-9 relative
+inline void expect_equilibrium(const Model& model, const Data& d) {
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& axis = model.axes[k];
+    const AxisLoads& out = d.axis[k];
+    if (axis.rollers.empty() || axis.kind != AxisKind::linear) continue;
+    Vector3 F = out.centre_load_W.force + out.drive * axis.direction;
+    Vector3 M = out.centre_load_W.moment + axis.drive.p_OD.cross(out.drive * axis.direction);
+    for (size_t i = 0; i < axis.rollers.size(); ++i) {
+      const Roller& r = axis.rollers[i];
+      Vector3 f = out.rollers[i].radial_N * r.radial;
+      if (r.has_axial) f += out.rollers[i].axial_N * r.axial;
+      F += f;
+      M += r.p_OR.cross(f);
+    }
+    const double scale = out.centre_load_W.force.norm() + out.centre_load_W.moment.norm() / axis.guide.length_scale;
+    EXPECT_LT(F.norm() + M.norm() / axis.guide.length_scale, 1e-9 * scale) << axis.name;
+  }
+}
+
+}  // namespace gantry::testing
