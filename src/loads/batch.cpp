@@ -110,6 +110,15 @@ void read_state(const Model& model, const StateRows& rows, size_t i, State& s) {
   if (poison != 0) require_state_fits(model, s);  // throws, naming the axis
 }
 
+// Whether states [i, i + count) are finite: 0 * x is NaN for an infinite or NaN x, so one sum
+// tests them all.
+bool finite_rows(const StateRows& rows, size_t n, size_t i, size_t count) {
+  double poison = 0;
+  for (const double* x : {rows.q, rows.v, rows.a})
+    for (size_t j = i * n, end = (i + count) * n; j < end; ++j) poison += 0 * x[j];
+  return poison == 0;
+}
+
 // One state by evaluate_loads: its row, friction and tips.
 void evaluate_one(const Model& model, BatchWorkspace::Impl& w, size_t i, std::vector<double>& values,
                   std::vector<double>* friction, RowStats& stats) {
@@ -201,7 +210,8 @@ void evaluate_rows(const Model& model, const StateRows& rows, BatchWorkspace& wo
   std::vector<char> tip_in_group(n, 0);
   const bool by_four = unchecked::evaluate_x4_pays_off();
   for (; by_four && i + 4 <= rows.count; i += 4) {
-    for (size_t l = 0; l < 4; ++l) read_state(model, rows, i + l, w.state);  // the checks only
+    if (!finite_rows(rows, n, i, 4))
+      for (size_t l = 0; l < 4; ++l) read_state(model, rows, i + l, w.state);  // throws, naming the axis
     const bool same_payload = rows.payload == nullptr || ((rows.payload[i] != 0) == (rows.payload[i + 1] != 0) &&
                                                           (rows.payload[i] != 0) == (rows.payload[i + 2] != 0) &&
                                                           (rows.payload[i] != 0) == (rows.payload[i + 3] != 0));

@@ -278,64 +278,93 @@ GANTRY_HOT_INLINE void drive_share_step(const Model& model, const W& w, int k, t
 // ---- Data as a workspace of the scalar family ----
 
 // What the steps read of an evaluation in Data (body_load_W reads one body's load from it alone).
+// The buffers' addresses are taken once: Data's vectors do not move during an evaluation, and a
+// store through a double& could otherwise alias a vector's own pointer and make the compiler
+// reload it at every access.
 struct ScalarView {
   using S = double;
   using V = Vector3;
   using M = Matrix3;
-  explicit ScalarView(const Data& d) : in(d) {}
-  const Data& in;
+  explicit ScalarView(const Data& d)
+      : pose_(d.link_pose_W.data()),
+        omega_(d.omega_W.data()),
+        alpha_(d.alpha_W.data()),
+        v0_(d.v0_W.data()),
+        a0_(d.a0_W.data()),
+        link_load_(d.link_load_W.data()),
+        axis_(d.axis.data()) {}
 
-  const Matrix3& R(int k) const { return in.link_pose_W[static_cast<size_t>(k)].R; }
-  const Vector3& p(int k) const { return in.link_pose_W[static_cast<size_t>(k)].p; }
-  const Vector3& omega(int k) const { return in.omega_W[static_cast<size_t>(k)]; }
-  const Vector3& alpha(int k) const { return in.alpha_W[static_cast<size_t>(k)]; }
-  const Vector3& v0(int k) const { return in.v0_W[static_cast<size_t>(k)]; }
-  const Vector3& a0(int k) const { return in.a0_W[static_cast<size_t>(k)]; }
-  const Vector3& link_force(int k) const { return in.link_load_W[static_cast<size_t>(k)].force; }
-  const Vector3& link_moment(int k) const { return in.link_load_W[static_cast<size_t>(k)].moment; }
-  const Vector3& centre_force(int k) const { return in.axis[static_cast<size_t>(k)].centre_load_W.force; }
-  const Vector3& centre_moment(int k) const { return in.axis[static_cast<size_t>(k)].centre_load_W.moment; }
+  const Matrix3& R(int k) const { return pose_[k].R; }
+  const Vector3& p(int k) const { return pose_[k].p; }
+  const Vector3& omega(int k) const { return omega_[k]; }
+  const Vector3& alpha(int k) const { return alpha_[k]; }
+  const Vector3& v0(int k) const { return v0_[k]; }
+  const Vector3& a0(int k) const { return a0_[k]; }
+  const Vector3& link_force(int k) const { return link_load_[k].force; }
+  const Vector3& link_moment(int k) const { return link_load_[k].moment; }
+  const Vector3& centre_force(int k) const { return axis_[k].centre_load_W.force; }
+  const Vector3& centre_moment(int k) const { return axis_[k].centre_load_W.moment; }
+
+ protected:
+  const Pose* pose_;
+  const Vector3 *omega_, *alpha_, *v0_, *a0_;
+  const Wrench* link_load_;
+  const AxisLoads* axis_;
 };
 
 // One state's evaluation into Data. set_link writes only what changes for a link that cannot
 // turn (R = I and omega = alpha = 0 were written by Data's constructor, for good). The state may
 // be null for the steps that read none (the reduction to the centres).
 struct ScalarSteps : ScalarView {
-  ScalarSteps(const State* s, Data& d) : ScalarView(d), state(s), data(d) {}
-  const State* state;
-  Data& data;
+  ScalarSteps(const State* s, Data& d)
+      : ScalarView(d),
+        qs_(s ? s->q.data() : nullptr),
+        vs_(s ? s->v.data() : nullptr),
+        as_(s ? s->a.data() : nullptr),
+        payload_(s && s->payload),
+        out_pose_(d.link_pose_W.data()),
+        out_omega_(d.omega_W.data()),
+        out_alpha_(d.alpha_W.data()),
+        out_v0_(d.v0_W.data()),
+        out_a0_(d.a0_W.data()),
+        out_link_load_(d.link_load_W.data()),
+        out_axis_(d.axis.data()) {}
 
-  double q(int k) const { return state->q[static_cast<size_t>(k)]; }
-  double qd(int k) const { return state->v[static_cast<size_t>(k)]; }
-  double qdd(int k) const { return state->a[static_cast<size_t>(k)]; }
-  bool payload() const { return state->payload; }
+  double q(int k) const { return qs_[k]; }
+  double qd(int k) const { return vs_[k]; }
+  double qdd(int k) const { return as_[k]; }
+  bool payload() const { return payload_; }
 
   GANTRY_HOT_INLINE void set_link(int k, bool turns, const Matrix3& R_, const Vector3& p_, const Vector3& w,
                                   const Vector3& al, const Vector3& v, const Vector3& a) {
-    const auto i = static_cast<size_t>(k);
     if (turns) {
-      data.link_pose_W[i].R = R_;
-      data.omega_W[i] = w;
-      data.alpha_W[i] = al;
+      out_pose_[k].R = R_;
+      out_omega_[k] = w;
+      out_alpha_[k] = al;
     }
-    data.link_pose_W[i].p = p_;
-    data.v0_W[i] = v;
-    data.a0_W[i] = a;
+    out_pose_[k].p = p_;
+    out_v0_[k] = v;
+    out_a0_[k] = a;
   }
-  GANTRY_HOT_INLINE void set_link_load(int k, const Vector3& f, const Vector3& m) {
-    data.link_load_W[static_cast<size_t>(k)] = Wrench{f, m};
-  }
+  GANTRY_HOT_INLINE void set_link_load(int k, const Vector3& f, const Vector3& m) { out_link_load_[k] = Wrench{f, m}; }
   GANTRY_HOT_INLINE void add_link_load(int k, const Vector3& f, const Vector3& m) {
-    Wrench& l = data.link_load_W[static_cast<size_t>(k)];
-    l.force += f;
-    l.moment += m;
+    out_link_load_[k].force += f;
+    out_link_load_[k].moment += m;
   }
   GANTRY_HOT_INLINE void set_centre(int k, const Vector3& p_WO, const Vector3& F, const Vector3& M_) {
-    AxisLoads& out = data.axis[static_cast<size_t>(k)];
+    AxisLoads& out = out_axis_[k];
     out.p_WO = p_WO;
     out.centre_load_W.force = F;
     out.centre_load_W.moment = M_;
   }
+
+ private:
+  const double *qs_, *vs_, *as_;
+  bool payload_;
+  Pose* out_pose_;
+  Vector3 *out_omega_, *out_alpha_, *out_v0_, *out_a0_;
+  Wrench* out_link_load_;
+  AxisLoads* out_axis_;
 };
 
 }  // namespace gantry::unchecked

@@ -106,16 +106,18 @@ void warn_questionable(const Model& model, LoadHistory& h, const std::vector<dou
 namespace {
 
 // cycle_state_at for step st, with t already clamped and the plan checked
-void state_in_step(const CycleStep& st, size_t n, double t, State& s) {
+// the positions, velocities and accelerations at t of step st (t already clamped, the plan
+// checked) into q, v, a (n each); returns the payload flag
+bool state_in_step(const CycleStep& st, size_t n, double t, double* q, double* v, double* a) {
   const double local = t - st.t0;
   const bool moving = local < st.move_time;
   for (size_t k = 0; k < n; ++k) {
     const MotionSample m = st.profile[k].sample(local);
-    s.q[k] = st.from[k] + m.p;
-    s.v[k] = m.v;
-    s.a[k] = m.a;
+    q[k] = st.from[k] + m.p;
+    v[k] = m.v;
+    a[k] = m.a;
   }
-  s.payload = moving ? st.payload_moving : st.payload_after;
+  return moving ? st.payload_moving : st.payload_after;
 }
 
 }  // namespace
@@ -153,17 +155,11 @@ void sample_times(const CyclePlan& plan, double rate_Hz, std::vector<double>& t)
 // The state at each of h.t into h.q, h.v, h.a and h.payload (sized for them): the step of each
 // is the last one started, found by walking on rather than searching (as cycle_state_at would).
 void sample_states(const CyclePlan& plan, size_t n, LoadHistory& h) {
-  State st;
-  st.q.resize(n), st.v.resize(n), st.a.resize(n);
   size_t step = 0;
   for (size_t i = 0; i < h.t.size(); ++i) {
     const double t = std::clamp(h.t[i], 0.0, plan.duration);
     while (step + 1 < plan.steps.size() && plan.steps[step + 1].t0 <= t) ++step;
-    state_in_step(plan.steps[step], n, t, st);
-    std::copy(st.q.begin(), st.q.end(), h.q.begin() + static_cast<long>(i * n));
-    std::copy(st.v.begin(), st.v.end(), h.v.begin() + static_cast<long>(i * n));
-    std::copy(st.a.begin(), st.a.end(), h.a.begin() + static_cast<long>(i * n));
-    h.payload[i] = st.payload;
+    h.payload[i] = state_in_step(plan.steps[step], n, t, &h.q[i * n], &h.v[i * n], &h.a[i * n]);
   }
 }
 
@@ -178,7 +174,8 @@ void cycle_state_at(const Model& model, const CyclePlan& plan, double t, State& 
   // the last step that starts at or before t
   const auto it = std::upper_bound(plan.steps.begin(), plan.steps.end(), t,
                                    [](double time, const CycleStep& st) { return time < st.t0; });
-  state_in_step(it == plan.steps.begin() ? plan.steps.front() : *(it - 1), n, t, s);
+  s.payload = state_in_step(it == plan.steps.begin() ? plan.steps.front() : *(it - 1), n, t, s.q.data(), s.v.data(),
+                            s.a.data());
 }
 
 QuantityStats summarize(const std::vector<double>& t, const double* f, long stride) {
