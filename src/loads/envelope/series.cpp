@@ -137,22 +137,4 @@ void sample_series(const Model& model, const Plan& p, Envelope& env, Series& ser
   }
 }
 
-// e^{i h.theta} for every harmonic
-void phases(const Plan& p, const std::vector<double>& theta, std::vector<Complex>& out) {
-  out.resize(p.S);
-  for (int h = 0; h < p.S; ++h) {
-    double ph = 0;
-    for (size_t r = 0; r < p.angles.size(); ++r) ph += p.harmonic[h][r] * theta[r];
-    out[h] = Complex(std::cos(ph), std::sin(ph));
-  }
-}
-
-// value of record j at (case, vertex) for the given phases
-double series_value(const Series& ser, int cs, int v, int j, const std::vector<Complex>& ph) {
-  if (!ser.varies[ser.flag(cs, v, j)]) return ser.coef(cs, v, 0, j).real();
-  double f = 0;
-  for (int h = 0; h < ser.S; ++h) f += (ser.coef(cs, v, h, j) * ph[h]).real();
-  return f;
-}
-
 }  // namespace gantry::envelope_detail
