@@ -131,7 +131,7 @@ add_library(gantry_report
   src/report/report.cpp)
 add_library(gantry::report ALIAS gantry_report)
 set_target_properties(gantry_report PROPERTIES EXPORT_NAME report)
-target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::PLPLOT)
+target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE PkgConfig::CAIRO PkgConfig::PLPLOT)
 target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
 
 add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp)

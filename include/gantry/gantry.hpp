@@ -32,3 +32,4 @@
 #include "gantry/sizing/guide_check.hpp"
 #include "gantry/sizing/life.hpp"
 #include "gantry/sizing/size_robot.hpp"
+#include "gantry/sizing/verdict.hpp"

@@ -50,12 +50,12 @@ json sizing_json(const Model& model, const RobotSizing& r) {
         if (!c.note.empty()) cj["note"] = c.note;
         checks.push_back(cj);
       }
-      json vj = {{"kind", v.kind},
+      json vj = {{"kind", to_string(v.kind)},
                  {"id", v.id},
                  {"verdict", v.pass() ? "pass" : "fail"},
                  {"utilisation_pct", number(100 * component_utilisation(v))},
                  {"checks", checks}};
-      if (v.kind == "guide") vj["rating"] = a.guide;
+      if (v.kind == ComponentKind::guide) vj["rating"] = a.guide;
       comps.push_back(vj);
     }
     axes[name] = {{"verdict", a.pass ? "pass" : "fail"},
@@ -109,8 +109,8 @@ std::string sizing_table(const Model& model, const RobotSizing& r) {
     for (const ComponentVerdict& v : a.components)
       for (const ComponentCheck& c : v.checks) {
         const auto u = utilisation(c);
-        s += fmt::format("  {:<12}{:<{}}{:<20}{:>12}{:>12}  {:<5}{:>10}{:>8}  {}\n", v.kind, v.id, w, c.check,
-                         shown(c.value), c.limit > 0 ? shown(c.limit) : "-", c.unit,
+        s += fmt::format("  {:<12}{:<{}}{:<20}{:>12}{:>12}  {:<5}{:>10}{:>8}  {}\n", to_string(v.kind), v.id, w,
+                         c.check, shown(c.value), c.limit > 0 ? shown(c.limit) : "-", c.unit,
                          c.limit > 0 ? percent(c.margin) : "-", u ? fmt::format("{:.0f}%", 100 * *u) : "-",
                          c.pass ? "" : "FAIL");
         // a check that fails with no value to compare says why, and where: gantry loads reproduces it

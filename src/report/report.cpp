@@ -3,23 +3,20 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
-#include "gantry/present/envelope_output.hpp"
-#include "gantry/present/output.hpp"
 #include "gantry/draw/scheme.hpp"
 #include "gantry/loads/envelope.hpp"
 #include "gantry/loads/evaluate.hpp"
 #include "gantry/loads/paper_input.hpp"
 #include "gantry/loads/paper_method.hpp"
 #include "gantry/motion/cycle.hpp"
+#include "gantry/present/envelope_output.hpp"
+#include "gantry/present/output.hpp"
 #include "gantry/report/plots.hpp"
 #include "gantry/sizing/size_robot.hpp"
 
 namespace gantry {
 namespace {
-
-using nlohmann::json;
 
 std::string esc(const std::string& s) {
   std::string out;
@@ -108,48 +105,56 @@ std::string scheme_section(const Model& m, const State& state, const Data& data)
   return s;
 }
 
+// the paper method's reduced load at axis k's centre, where the printed formulas give one
+const Wrench* paper_centre(const PaperSetup& setup, const PaperResult& res, int k) {
+  if (k == setup.axis_Z) return &res.O1;
+  if (k == setup.axis_Y) return &res.O2;
+  if (k == setup.axis_X) return &res.O3;
+  return nullptr;
+}
+
 std::string loads_section(const Model& m, const State& state, const Data& data) {
-  std::vector<std::string> warnings;
-  const json c = json::parse(format_loads(m, state, data, Format::json, warnings));
   std::string s = "<h2>Reduced loads at the calculus centres (paper steps 4 and 5)</h2>\n";
-  std::optional<json> p;
+  std::optional<PaperSetup> setup;
+  std::optional<PaperResult> paper;
   if (m.scheme) {
-    const PaperSetup setup = paper_setup(m, state);
-    p = json::parse(format_paper(m, state, setup, paper_loads(setup.input), Format::json, warnings));
+    setup = paper_setup(m, state);
+    paper = paper_loads(setup->input);
   }
   std::vector<std::vector<std::string>> rows;
-  for (const Axis& a : m.axes) {
-    const json& cc = c["centres"][a.name];
-    std::vector<std::string> r = {a.name, cc["name"]};
-    for (int i = 0; i < 3; ++i) r.push_back(num(cc["force_N"][i].get<double>()));
-    for (int i = 0; i < 3; ++i) r.push_back(num(cc["moment_Nm"][i].get<double>()));
-    if (p && p->contains("centres") && (*p)["centres"].contains(a.name)) {
-      const json& pc = (*p)["centres"][a.name];
-      for (int i = 0; i < 3; ++i) r.push_back(num(pc["force_N"][i].get<double>()));
-      for (int i = 0; i < 3; ++i) r.push_back(num(pc["moment_Nm"][i].get<double>()));
+  for (int k = 0; k < m.n_axes(); ++k) {
+    const Axis& a = m.axes[static_cast<size_t>(k)];
+    const Wrench& w = data.axis[static_cast<size_t>(k)].centre_load_W;
+    std::vector<std::string> r = {a.name, a.centre_name};
+    for (int i = 0; i < 3; ++i) r.push_back(num(w.force[i]));
+    for (int i = 0; i < 3; ++i) r.push_back(num(w.moment[i]));
+    if (const Wrench* pw = paper ? paper_centre(*setup, *paper, k) : nullptr) {
+      for (int i = 0; i < 3; ++i) r.push_back(num(pw->force[i]));
+      for (int i = 0; i < 3; ++i) r.push_back(num(pw->moment[i]));
     }
     rows.push_back(r);
   }
   std::vector<std::string> head = {"axis", "centre", "Fx [N]", "Fy [N]", "Fz [N]", "Mx [N*m]", "My [N*m]", "Mz [N*m]"};
-  if (p)
+  if (paper)
     for (const char* h : {"paper Fx", "paper Fy", "paper Fz", "paper Mx", "paper My", "paper Mz"}) head.push_back(h);
   s += "<p>Corrected method (first principles, M = r x F) on the left";
-  s += p ? "; the paper's printed formulas (sections 3.2 to 3.4) on the right.</p>\n" : ".</p>\n";
+  s += paper ? "; the paper's printed formulas (sections 3.2 to 3.4) on the right.</p>\n" : ".</p>\n";
   s += table(head, rows, 2);
   s += "<h2>Rollers and drives (paper step 6)</h2>\n";
   rows.clear();
-  for (const Axis& a : m.axes)
-    for (const json& r : c["rollers"][a.name])
-      rows.push_back({a.name, r["name"], num(r["radial_N"].get<double>()), num(r["axial_N"].get<double>())});
+  for (size_t k = 0; k < m.axes.size(); ++k)
+    for (size_t i = 0; i < m.axes[k].rollers.size(); ++i) {
+      const RollerLoad& r = data.axis[k].rollers[i];
+      rows.push_back({m.axes[k].name, m.axes[k].rollers[i].name, num(r.radial_N), num(r.axial_N)});
+    }
   s += table({"axis", "roller", "radial [N]", "axial [N]"}, rows, 2);
   rows.clear();
-  for (const Axis& a : m.axes) {
-    const json& d = c["drives"][a.name];
-    rows.push_back(
-        {a.name,
-         d.contains("force_N") ? num(d["force_N"].get<double>()) + " N" : num(d["torque_Nm"].get<double>(), 2) + " N*m",
-         d.contains("count") ? std::to_string(d["count"].get<int>()) : "1",
-         d.contains("friction_N") ? num(d["friction_N"].get<double>()) : ""});
+  for (size_t k = 0; k < m.axes.size(); ++k) {
+    const Axis& a = m.axes[k];
+    const AxisLoads& l = data.axis[k];
+    const bool linear = a.kind == AxisKind::linear;
+    rows.push_back({a.name, linear ? num(l.drive) + " N" : num(l.drive, 2) + " N*m",
+                    linear ? std::to_string(a.drive.count) : "1", linear ? num(l.friction_N) : ""});
   }
   s += table({"axis", "drive force or torque", "drives", "friction [N]"}, rows, 1);
   return s;
@@ -254,7 +259,8 @@ std::string sizing_section(const Model& m, const RobotSizing& r) {
             "<tr class=\"{}\"><td class=\"t\">{}</td><td class=\"t\">{}</td><td "
             "class=\"t\">{}</td><td>{:.4g}</td><td>{}</td>"
             "<td class=\"t\">{}</td><td>{}</td></tr>\n",
-            cls, v.kind, esc(v.id), c.check, c.value, c.limit > 0 ? fmt::format("{:.4g}", c.limit) : "-", esc(c.unit),
+            cls, to_string(v.kind), esc(v.id), c.check, c.value, c.limit > 0 ? fmt::format("{:.4g}", c.limit) : "-",
+            esc(c.unit),
             c.limit > 0 ? (std::isinf(c.margin) ? "&infin;"
                            : c.margin > 99.99   ? "&gt;+9999 %"
                                                 : fmt::format("{:+.1f} %", 100 * c.margin))

@@ -192,14 +192,10 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   const size_t n = model.axes.size(), ns = history.t.size(), nq = history.quantities.size();
   GANTRY_THROW_UNLESS(ns >= 2 && history.v.size() == ns * n && history.friction.size() == ns * n,
                       "the history must be that of this model's cycle");
-  const std::string drive_name = "drives." + axis.name + (linear ? ".force_N" : ".torque_Nm");
-  int jd = -1;
-  for (size_t j = 0; j < nq; ++j)
-    if (history.quantities[j].name == drive_name) jd = static_cast<int>(j);
-  const QuantityEnvelope* env_drive = nullptr;
-  for (const QuantityEnvelope& q : envelope.quantities)
-    if (q.name == drive_name) env_drive = &q;
-  GANTRY_THROW_UNLESS(jd >= 0 && env_drive, "the envelope and history must be those of this model");
+  const int jd = find_quantity(history.quantities, QuantityKind::drive, k);
+  const int je = find_quantity(envelope.quantities, QuantityKind::drive, k);
+  GANTRY_THROW_UNLESS(jd >= 0 && je >= 0, "the envelope and history must be those of this model");
+  const QuantityEnvelope* env_drive = &envelope.quantities[static_cast<size_t>(je)];
 
   const double d =
       linear ? pinion_pitch_diameter(spec.pinion->module, spec.pinion->teeth, spec.pinion->helix_angle) : 0;
@@ -234,7 +230,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
 
   std::vector<ComponentVerdict> out;
   if (linear) {
-    ComponentVerdict pin{"pinion", spec.pinion->id, {}};
+    ComponentVerdict pin{ComponentKind::pinion, spec.pinion->id, {}};
     ComponentCheck f = upper("tangential_force_N", design_load, permissible_rack_force(spec.pinion->rack), "N");
     f.governing = load_case;
     f.note = "F_perm = F_table / (K_A S_B f_n L_KHbeta), ATLANTA";
@@ -250,7 +246,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     pin.checks.push_back(tq);
     out.push_back(pin);
   }
-  ComponentVerdict gear{"gearbox", spec.gearbox.id, {}};
+  ComponentVerdict gear{ComponentKind::gearbox, spec.gearbox.id, {}};
   ComponentCheck out_torque = upper("peak_torque_Nm", design_load * out_per_load, spec.gearbox.accel_torque, "N*m");
   out_torque.governing = load_case;
   out_torque.note = "output torque against the permitted acceleration torque (T2B)";
@@ -263,7 +259,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     gear.checks.push_back(upper("speed_rpm", peak_speed * kRpm, spec.gearbox.input_speed_max * kRpm, "rpm"));
   out.push_back(gear);
 
-  ComponentVerdict motor{"motor", spec.motor.id, {}};
+  ComponentVerdict motor{ComponentKind::motor, spec.motor.id, {}};
   ComponentCheck pk = upper("peak_torque_Nm", peak_T, spec.motor.peak_torque, "N*m");
   pk.governing = state_at(history, n, i_T);
   pk.note = "load, rotor and gearbox inertia accelerated, over the cycle";
@@ -287,8 +283,9 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   out.push_back(motor);
 
   if (spec.encoder_counts > 0) {
-    ComponentVerdict enc{
-        "encoder", spec.encoder_id.empty() ? fmt::format("{} counts/rev", spec.encoder_counts) : spec.encoder_id, {}};
+    ComponentVerdict enc{ComponentKind::encoder,
+                         spec.encoder_id.empty() ? fmt::format("{} counts/rev", spec.encoder_counts) : spec.encoder_id,
+                         {}};
     const double res = resolution_at_axis(spec.encoder_counts, t);
     ComponentCheck r = linear ? upper("resolution_mm", res * 1e3, spec.repeatability * 1e3, "mm")
                               : upper("resolution_deg", res * 180 / std::numbers::pi,
@@ -298,7 +295,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     out.push_back(enc);
   }
   if (spec.motor.torque_constant > 0 && spec.drive_peak_current && spec.drive_continuous_current) {
-    ComponentVerdict drv{"servo_drive", spec.drive_id, {}};
+    ComponentVerdict drv{ComponentKind::servo_drive, spec.drive_id, {}};
     drv.checks.push_back(
         upper("peak_current_A", motor_current(peak_T, spec.motor.torque_constant), *spec.drive_peak_current, "A"));
     drv.checks.push_back(

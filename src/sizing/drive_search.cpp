@@ -90,7 +90,8 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
         for (const ComponentVerdict& v : c.verdicts) {
           pass = pass && v.pass();
           for (const ComponentCheck& ch : v.checks)
-            if (sizing_detail::governs(ch, c.margin)) c.margin = ch.margin, c.governing = v.kind + "." + ch.check;
+            if (sizing_detail::governs(ch, c.margin))
+              c.margin = ch.margin, c.governing = std::string(to_string(v.kind)) + "." + ch.check;
         }
         take(std::move(c), pass, s.motor.rated_torque);
       }

@@ -15,16 +15,9 @@ using sizing_detail::failed;
 using sizing_detail::lower;
 using sizing_detail::upper;
 
-const QuantityEnvelope* envelope_quantity(const Envelope& env, const std::string& name) {
-  for (const QuantityEnvelope& q : env.quantities)
-    if (q.name == name) return &q;
-  return nullptr;
-}
-
-int history_column(const LoadHistory& h, const std::string& name) {
-  for (size_t j = 0; j < h.quantities.size(); ++j)
-    if (h.quantities[j].name == name) return static_cast<int>(j);
-  return -1;
+const QuantityEnvelope* envelope_quantity(const Envelope& env, QuantityKind kind, int axis, int roller) {
+  const int j = find_quantity(env.quantities, kind, axis, roller);
+  return j < 0 ? nullptr : &env.quantities[static_cast<size_t>(j)];
 }
 
 void require_rating(const GuideRating& r) {
@@ -35,6 +28,24 @@ void require_rating(const GuideRating& r) {
 }
 
 }  // namespace
+
+const char* to_string(ComponentKind kind) {
+  switch (kind) {
+    case ComponentKind::guide:
+      return "guide";
+    case ComponentKind::pinion:
+      return "pinion";
+    case ComponentKind::gearbox:
+      return "gearbox";
+    case ComponentKind::motor:
+      return "motor";
+    case ComponentKind::encoder:
+      return "encoder";
+    case ComponentKind::servo_drive:
+      break;
+  }
+  return "servo_drive";
+}
 
 bool ComponentVerdict::pass() const {
   for (const ComponentCheck& c : checks)
@@ -58,7 +69,7 @@ std::vector<ComponentVerdict> check_guide(const Model& model, int k, const Guide
   std::vector<ComponentVerdict> out;
   // a layout that cannot hold the load somewhere fails whatever its ratings: the reactions the
   // other checks read there are the solver's best effort, not an equilibrium
-  ComponentVerdict layout{"guide", "layout", {}};
+  ComponentVerdict layout{ComponentKind::guide, "layout", {}};
   for (const TipCase& tip : envelope.tips)
     if (tip.axis == k)
       layout.checks.push_back(failed("holds_load", tip.at,
@@ -72,15 +83,17 @@ std::vector<ComponentVerdict> check_guide(const Model& model, int k, const Guide
                            history.t[i])));
   }
   if (!layout.checks.empty()) out.push_back(std::move(layout));
-  for (const Roller& roller : axis.rollers) {
-    const std::string base = "rollers." + axis.name + "." + roller.name + ".";
-    const QuantityEnvelope* radial = envelope_quantity(envelope, base + "radial_N");
-    const QuantityEnvelope* axial = roller.has_axial ? envelope_quantity(envelope, base + "axial_N") : nullptr;
-    const int jr = history_column(history, base + "radial_N");
-    const int ja = roller.has_axial ? history_column(history, base + "axial_N") : -1;
+  for (size_t ri = 0; ri < axis.rollers.size(); ++ri) {
+    const Roller& roller = axis.rollers[ri];
+    const int index = static_cast<int>(ri);
+    const QuantityEnvelope* radial = envelope_quantity(envelope, QuantityKind::roller_radial, k, index);
+    const QuantityEnvelope* axial =
+        roller.has_axial ? envelope_quantity(envelope, QuantityKind::roller_axial, k, index) : nullptr;
+    const int jr = find_quantity(history.quantities, QuantityKind::roller_radial, k, index);
+    const int ja = roller.has_axial ? find_quantity(history.quantities, QuantityKind::roller_axial, k, index) : -1;
     GANTRY_THROW_UNLESS(radial && jr >= 0 && (!roller.has_axial || (axial && ja >= 0)),
                         "the envelope and history must be those of this model");
-    ComponentVerdict v{"guide", roller.name, {}};
+    ComponentVerdict v{ComponentKind::guide, roller.name, {}};
     // the roller's (or carriage's) load at sample i: the radial one, plus |axial| for a carriage
     const auto load_at = [&](size_t i) {
       const double r = history.values[i * nq + jr];

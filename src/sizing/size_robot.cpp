@@ -82,7 +82,7 @@ void size_guide(const Model& model, int k, const CatalogSet& catalogs, const Env
 void choose_encoder_and_drive(const Model& model, int k, DriveTrainSpec& spec, bool encoder_named, bool drive_named,
                               const CatalogSet& catalogs, const Envelope& env, const CyclePlan& plan,
                               const LoadHistory& history, std::vector<std::string>& notes) {
-  const auto kind_passes = [&](const DriveTrainSpec& s, const char* kind) {
+  const auto kind_passes = [&](const DriveTrainSpec& s, ComponentKind kind) {
     for (const ComponentVerdict& v : check_drive_train(model, k, s, env, plan, history))
       if (v.kind == kind) return v.pass();
     return true;
@@ -93,7 +93,7 @@ void choose_encoder_and_drive(const Model& model, int k, DriveTrainSpec& spec, b
       DriveTrainSpec s = spec;
       s.encoder_counts = static_cast<long>(rows[i].get("counts_per_rev").value_or(0));
       s.encoder_id = rows[i].id;
-      if (kind_passes(s, "encoder") || i + 1 == rows.size()) {
+      if (kind_passes(s, ComponentKind::encoder) || i + 1 == rows.size()) {
         spec = s;
         notes.push_back(
             fmt::format("encoder {}: the fewest counts per revolution that resolve the repeatability", rows[i].id));
@@ -108,7 +108,7 @@ void choose_encoder_and_drive(const Model& model, int k, DriveTrainSpec& spec, b
       s.drive_continuous_current = rows[i].get("continuous_current");
       s.drive_peak_current = rows[i].get("peak_current");
       s.drive_id = rows[i].id;
-      if (kind_passes(s, "servo_drive") || i + 1 == rows.size()) {
+      if (kind_passes(s, ComponentKind::servo_drive) || i + 1 == rows.size()) {
         spec = s;
         notes.push_back(fmt::format("servo drive {}: the smallest whose currents suffice", rows[i].id));
         break;
@@ -257,10 +257,9 @@ std::vector<std::string> drive_limit_warnings(const Model& model, const CatalogS
     const std::optional<DriveTrainSpec> spec = named_drive_train(model, k, catalogs);
     if (!spec) continue;
     const Axis& axis = model.axes[k];
-    const std::string name = "drives." + axis.name + (axis.kind == AxisKind::linear ? ".force_N" : ".torque_Nm");
-    size_t j = 0;
-    while (j < nq && history.quantities[j].name != name) ++j;
-    if (j == nq) continue;
+    const int jd = find_quantity(history.quantities, QuantityKind::drive, k);
+    if (jd < 0) continue;
+    const auto j = static_cast<size_t>(jd);
     for (size_t i = 0; i < history.t.size(); ++i) {
       const double v = history.v[i * n + k], a = history.a[i * n + k];
       const double load = feed_load(axis, history.values[i * nq + j], history.friction[i * n + k], v);
@@ -313,7 +312,9 @@ RobotSizing size_robot(const Model& model, const CatalogSet& catalogs, const Env
       a.pass = a.pass && v.pass();
       for (const ComponentCheck& ch : v.checks)
         if (sizing_detail::governs(ch, a.margin))
-          a.margin = ch.margin, a.governing = v.kind + (v.kind == "guide" ? " " + v.id : "") + "." + ch.check;
+          a.margin = ch.margin,
+          a.governing =
+              to_string(v.kind) + (v.kind == ComponentKind::guide ? " " + v.id : std::string()) + "." + ch.check;
     }
     r.pass = r.pass && a.pass;
     r.axes.push_back(std::move(a));

@@ -21,7 +21,7 @@ namespace {
 
 const ComponentCheck& check(const std::vector<ComponentVerdict>& vs, const std::string& kind, const std::string& name) {
   for (const ComponentVerdict& v : vs)
-    if (v.kind == kind)
+    if (to_string(v.kind) == kind)
       for (const ComponentCheck& c : v.checks)
         if (c.check == name) return c;
   throw std::runtime_error("no check " + kind + "." + name);
@@ -53,7 +53,7 @@ TEST(DriveCheck, RackPinionGearboxMotorByHand) {
   EXPECT_NEAR(check(vs, "motor", "inertia_ratio").value, 5, 1e-9);
   EXPECT_NEAR(check(vs, "encoder", "resolution_mm").value, std::numbers::pi * 10 / 8192, 1e-12);
   EXPECT_NEAR(check(vs, "servo_drive", "peak_current_A").value, 4, 1e-9);
-  for (const ComponentVerdict& v : vs) EXPECT_TRUE(v.pass()) << v.kind;
+  for (const ComponentVerdict& v : vs) EXPECT_TRUE(v.pass()) << to_string(v.kind);
   // the peak is at the start of an acceleration: rerunning its state gives 400 N
   const ComponentCheck& pk = check(vs, "motor", "peak_torque_Nm");
   ASSERT_TRUE(pk.governing.has_value());

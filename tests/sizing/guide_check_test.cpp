@@ -46,7 +46,7 @@ TEST(GuideCheck, CamFollowersByHand) {
   ASSERT_NEAR(f.plan.duration, 2 * (2000.0 / 2000 + 2.0 / 4) + 1.0, 1e-9);
   const double hours_per_metre = f.plan.duration / 4.0 / 3600;
   for (const ComponentVerdict& v : vs) {
-    EXPECT_EQ(v.kind, "guide");
+    EXPECT_EQ(v.kind, ComponentKind::guide);
     EXPECT_NEAR(check(v, "peak_load_N").value, P, 1e-9) << v.id;
     EXPECT_NEAR(check(v, "static_safety").value, 34600 / P, 1e-9) << v.id;
     EXPECT_NEAR(check(v, "track_load_N").margin, 5190 / P - 1, 1e-9) << v.id;
@@ -105,7 +105,7 @@ TEST(GuideCheck, ALayoutThatTipsFailsWithTheConfigurationWhereItTips) {
   const std::vector<ComponentVerdict> vs = check_guide(f.model, 0, r, f.envelope, f.plan, f.history);
   ASSERT_FALSE(vs.empty());
   const ComponentVerdict& layout = vs.front();
-  EXPECT_EQ(layout.kind, "guide");
+  EXPECT_EQ(layout.kind, ComponentKind::guide);
   EXPECT_EQ(layout.id, "layout");
   EXPECT_FALSE(layout.pass());
   // the envelope's case: an acceleration beyond the 2.94 m/s^2 at which the carriage tips

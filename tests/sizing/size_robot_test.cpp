@@ -18,7 +18,7 @@ constexpr double pi = std::numbers::pi;
 
 const ComponentCheck& check(const AxisSizing& a, const std::string& kind, const std::string& name) {
   for (const ComponentVerdict& v : a.components)
-    if (v.kind == kind)
+    if (to_string(v.kind) == kind)
       for (const ComponentCheck& c : v.checks)
         if (c.check == name) return c;
   throw std::runtime_error("no check " + kind + "." + name);
@@ -81,7 +81,7 @@ TEST(SizeRobot, InlineComponentsGiveTheHandValues) {
   EXPECT_EQ(a.governing, "motor.speed_rpm");
   EXPECT_NEAR(a.margin, 4000 / (2 * 60 / (pi * 0.01)) - 1, 1e-9);
   EXPECT_NEAR(r.cycle_time, c.plan.duration, 0);
-  for (const ComponentVerdict& v : a.components) EXPECT_FALSE(v.id.empty()) << v.kind;
+  for (const ComponentVerdict& v : a.components) EXPECT_FALSE(v.id.empty()) << to_string(v.kind);
 }
 
 TEST(SizeRobot, AFailingComponentFailsItsAxisAndTheRobot) {
@@ -273,7 +273,7 @@ dwell = "0.5 s"
   EXPECT_NEAR(check(a, "encoder", "resolution_deg").value, 360 / (i * 8192), 1e-12);
   // reflected: J / i^2 plus the gearbox's own, over the rotor's
   EXPECT_NEAR(check(a, "motor", "inertia_ratio").value, (J / (i * i) + Jg) / Jm, 1e-9);
-  for (const ComponentVerdict& v : a.components) EXPECT_NE(v.kind, "pinion");
+  for (const ComponentVerdict& v : a.components) EXPECT_NE(v.kind, ComponentKind::pinion);
   EXPECT_TRUE(r.pass);
 }
 

@@ -24,6 +24,15 @@ struct LoadQuantity {
 // The reported quantities of a model, in the order above.
 std::vector<LoadQuantity> load_quantities(const Model& model);
 
+// The position of the quantity of this kind, axis and index (component or roller) in a list of
+// quantities (load_quantities', an envelope's, a history's), -1 if absent.
+template <class Q>
+int find_quantity(const std::vector<Q>& qs, QuantityKind kind, int axis, int index = 0) {
+  for (size_t j = 0; j < qs.size(); ++j)
+    if (qs[j].kind == kind && qs[j].axis == axis && qs[j].index == index) return static_cast<int>(j);
+  return -1;
+}
+
 // How many there are (without formatting their names).
 size_t quantity_count(const Model& model);
 

@@ -10,6 +10,7 @@
 #include "gantry/loads/envelope.hpp"
 #include "gantry/motion/cycle.hpp"
 #include "gantry/sizing/life.hpp"
+#include "gantry/sizing/verdict.hpp"
 
 namespace gantry {
 
@@ -26,26 +27,6 @@ struct GuideRating {
   double load_factor = 1;                           // fw, the catalogs' operating-condition factor (>= 1)
   double static_safety_min = 2;                     // required C0 / P0 (THK: 1-2 normal, 2-3 impact loads)
   double life_h_min = 20000;                        // required rating life [h]
-};
-
-// One check of a component: a value against its limit, with the margin (the fraction by which the
-// value may grow before the check fails: limit/value - 1 for an upper limit, value/limit - 1 for a
-// lower one) and the configuration that governs it, where one does.
-struct ComponentCheck {
-  std::string check;  // "static_safety", "life_km", "life_h", "equivalent_load_N", "peak_load_N", ...
-  double value = 0, limit = 0;
-  std::string unit;
-  double margin = 0;
-  bool pass = true;
-  std::optional<State> governing;  // CONF of the envelope for peak-load checks
-  std::string note;                // why a check passes or is only informative
-};
-
-struct ComponentVerdict {
-  std::string kind;  // "guide", "pinion", "gearbox", "motor", "encoder", "servo_drive"
-  std::string id;    // the roller's name for a guide ("T6"), the catalog id otherwise
-  std::vector<ComponentCheck> checks;
-  bool pass() const;
 };
 
 // The guide of axis k. The envelope gives the peaks (static checks), the history of the plan the
