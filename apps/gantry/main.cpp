@@ -21,8 +21,10 @@ constexpr int kExitFails = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternal = 3;
 
-gantry::Model load(const std::string& file) {
-  return file.empty() ? gantry::load_reference() : gantry::load_scenario_file(file);
+// the scenario (the embedded FP 4 without a file), compiled; its warnings into `diag`
+gantry::Model load(const std::string& file, gantry::Diagnostics& diag) {
+  return file.empty() ? gantry::compile_scenario(gantry::embedded_fp4_toml(), gantry::kReferenceFile, diag)
+                      : gantry::load_scenario_file(file, diag);
 }
 
 void emit(const std::string& text, const std::string& output) {
@@ -71,8 +73,9 @@ void collect_warnings(const gantry::Model& model, const gantry::Data& data, std:
 }
 
 int run_loads(const LoadsOptions& o) {
-  const gantry::Model model = load(o.file);
-  std::vector<std::string> warnings = model.warnings;
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
+  std::vector<std::string> warnings = diag.warnings;
   gantry::StateOptions so = o.state;
   so.payload = o.payload == "on";
   gantry::State state;
@@ -106,12 +109,13 @@ struct EnvelopeCliOptions {
 };
 
 int run_envelope(const EnvelopeCliOptions& o) {
-  const gantry::Model model = load(o.file);
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
   gantry::EnvelopeOptions eo;
   eo.tolerance = o.tolerance;
   const gantry::Envelope env = gantry::compute_envelope(model, eo);
   emit(gantry::format_envelope(model, env, format_of(o.format)), o.output);
-  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : diag.warnings) std::cerr << w << "\n";
   for (const std::string& w : env.warnings) std::cerr << "warning: " << w << "\n";
   return 0;
 }
@@ -134,7 +138,8 @@ struct CycleCliOptions {
 };
 
 int run_cycle(const CycleCliOptions& o) {
-  const gantry::Model model = load(o.file);
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
   if (!model.cycle)
     throw gantry::InputError({model.source_file, 0, 0},
                              "no [cycle] in the scenario, expected a [cycle] table with [[cycle.move]] entries");
@@ -152,7 +157,7 @@ int run_cycle(const CycleCliOptions& o) {
     // the summary goes where it does not mix with the history
     (o.output.empty() ? std::cerr : std::cout) << summary;
   }
-  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : diag.warnings) std::cerr << w << "\n";
   for (const std::string& w : history.warnings) std::cerr << "warning: " << w << "\n";
   for (const std::string& w : drive_warnings) std::cerr << "warning: " << w << "\n";
   return 0;
@@ -165,21 +170,22 @@ struct SizeCliOptions {
 
 // Exit code 1 when a component fails its check (the output is written all the same).
 int run_size(const SizeCliOptions& o) {
-  gantry::Model model = load(o.file);
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
   const gantry::CatalogSet catalogs = catalogs_for(o.catalog);
   const double rate = parse_rate(o.rate, "gantry size");
-  // before any computation: the model is only completed here, not changed under an algorithm
+  // a scenario without a [cycle] is sized over the full-stroke cycle, given apart from the model
   const bool default_cycle = !model.cycle;
-  if (default_cycle) model.cycle = gantry::full_stroke_cycle(model);
   const gantry::Envelope env = gantry::compute_envelope(model);
-  const gantry::CyclePlan plan = gantry::plan_cycle(model);
+  const gantry::CyclePlan plan =
+      gantry::plan_cycle(model, default_cycle ? gantry::full_stroke_cycle(model) : *model.cycle);
   const gantry::LoadHistory history = gantry::compute_load_history(model, plan, rate);
   gantry::SizingOptions so;
   so.top = o.top;
   gantry::RobotSizing sizing = gantry::size_robot(model, catalogs, env, plan, history, so);
   sizing.default_cycle = default_cycle;
   emit(gantry::format_sizing(model, sizing, format_of(o.format)), o.output);
-  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : diag.warnings) std::cerr << w << "\n";
   for (const std::string& w : env.warnings) std::cerr << "warning: " << w << "\n";
   for (const std::string& w : history.warnings) std::cerr << "warning: " << w << "\n";
   if (!sizing.pass) std::cerr << "gantry size: at least one component fails its check (exit code 1)\n";
@@ -218,8 +224,9 @@ gantry::State scheme_state(const gantry::Model& model, const SchemeCliOptions& o
 }
 
 int run_scheme(const SchemeCliOptions& o) {
-  const gantry::Model model = load(o.file);
-  std::vector<std::string> warnings = model.warnings;
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
+  std::vector<std::string> warnings = diag.warnings;
   const gantry::State state = scheme_state(model, o, warnings);
   gantry::Data data(model);
   gantry::evaluate_loads(model, state, data);
@@ -274,15 +281,17 @@ void print_pdf(const std::string& html_path, const std::string& pdf_path) {
 }
 
 int run_report(const ReportCliOptions& o) {
-  const gantry::Model model = load(o.file);
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
   const gantry::CatalogSet catalogs = catalogs_for(o.catalog);
   gantry::ReportOptions ro;
+  ro.input_warnings = diag.warnings;
   ro.rate_Hz = parse_rate(o.rate, "gantry report");
   if (std::filesystem::path(o.output).extension() != ".html")
     throw gantry::InputError({"gantry report", 0, 0}, fmt::format("-o {}: expected an .html file", o.output));
   gantry::write_file_atomically(o.output, gantry::report_html(model, catalogs, ro));
   if (o.pdf) print_pdf(o.output, std::filesystem::path(o.output).replace_extension(".pdf").string());
-  for (const std::string& w : model.warnings) std::cerr << w << "\n";
+  for (const std::string& w : diag.warnings) std::cerr << w << "\n";
   return 0;
 }
 

@@ -8,7 +8,7 @@
 namespace gantry::io {
 namespace {
 
-std::string axis_list(const Model& model) {
+std::string axis_list(const Spec& model) {
   std::string s;
   for (const Axis& a : model.axes) s += (s.empty() ? "" : ", ") + a.name;
   return s;
@@ -23,7 +23,7 @@ Dimension jerk_dim(const Axis& a) { return a.kind == AxisKind::rotary ? Dimensio
 
 // { X = "1450 mm", C = "90 deg" }: one quantity per named axis, in that axis' dimension
 template <class DimOf, class Check>
-std::vector<std::optional<double>> per_axis(TableReader& t, const std::string& key, const Model& model, DimOf dim_of,
+std::vector<std::optional<double>> per_axis(TableReader& t, const std::string& key, const Spec& model, DimOf dim_of,
                                             Check check) {
   std::vector<std::optional<double>> out(model.axes.size());
   const toml::node* n = t.node(key);
@@ -47,7 +47,7 @@ std::vector<std::optional<double>> per_axis(TableReader& t, const std::string& k
 
 }  // namespace
 
-void read_cycle(TableReader& root, Model& model) {
+void read_cycle(TableReader& root, Spec& model, Diagnostics& diag) {
   const toml::table* table = root.optional_table("cycle");
   if (!table) return;
   TableReader t(*table, root.file(), "cycle");

@@ -23,10 +23,10 @@ void check_positive(TableReader& t, const std::string& key, double v, const Dime
   if (v < kMinPositive) t.fail(key, too_small(v, d));
 }
 
-void read_roller(TableReader& t, Roller& r, Model& model) {
+void read_roller(TableReader& t, Roller& r, Spec& model, Diagnostics& diag) {
   r.name = t.string("name");
   r.p_OR = t.vector_quantity("at", dim::length);
-  check_lever(t, "at", r.p_OR, model);
+  check_lever(t, "at", r.p_OR, model, diag);
   r.radial = t.direction("radial");
   if (auto ax = t.optional_direction("axial")) {
     r.has_axial = true;
@@ -37,13 +37,13 @@ void read_roller(TableReader& t, Roller& r, Model& model) {
   t.finish();
 }
 
-void read_axis(TableReader& t, Axis& axis, Model& model) {
-  read_axis_motion(t, axis, model);
+void read_axis(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag) {
+  read_axis_motion(t, axis, model, diag);
   axis.centre_name = t.optional_string("centre").value_or(axis.name);
-  if (axis.kind == AxisKind::rotary) check_lever(t, "origin", axis.origin, model);
+  if (axis.kind == AxisKind::rotary) check_lever(t, "origin", axis.origin, model, diag);
   if (auto at = t.optional_vector_quantity("centre_at", dim::length)) {
     axis.centre_at = *at;
-    check_lever(t, "centre_at", axis.centre_at, model);
+    check_lever(t, "centre_at", axis.centre_at, model, diag);
   } else {
     axis.centre_at = axis.kind == AxisKind::rotary ? axis.origin : Vector3::Zero();  // warned about as the origin
   }
@@ -57,7 +57,7 @@ void read_axis(TableReader& t, Axis& axis, Model& model) {
                   fmt::format("got {}, expected [[axis.roller]] tables", type_name(*rollers->get(i))));
       TableReader rr(*rt, t.file(), fmt::format("axis {} roller {}", io::quoted(axis.name), i + 1));
       Roller r;
-      read_roller(rr, r, model);
+      read_roller(rr, r, model, diag);
       if (!names.insert(r.name).second)
         rr.fail("name", fmt::format("roller {} appears twice, expected unique roller names", io::quoted(r.name)));
       for (const Roller& other : axis.rollers)
@@ -69,13 +69,13 @@ void read_axis(TableReader& t, Axis& axis, Model& model) {
     if (axis.rollers.size() > kMaxRollersPerAxis)
       t.fail("roller", fmt::format("{} rollers, expected at most {}", axis.rollers.size(), kMaxRollersPerAxis));
   }
-  read_drive(t, axis, model);
+  read_drive(t, axis, model, diag);
   read_components(t, axis);
 }
 
 Matrix3 diagonal(const Vector3& d) { return d.asDiagonal(); }
 
-void read_body(TableReader& t, Body& body, Model& model) {
+void read_body(TableReader& t, Body& body, Spec& model, Diagnostics& diag) {
   body.name = t.string("name");
   body.role = t.optional_string("role").value_or("");
   static const std::set<std::string> roles = {"",       "object",   "effector", "orientation",
@@ -90,7 +90,7 @@ void read_body(TableReader& t, Body& body, Model& model) {
     t.fail("axis", fmt::format("no axis named {}, expected one of the [[axis]] names", io::quoted(axis_name)));
   std::optional<double> mass = t.optional_quantity("mass", dim::mass);
   body.com = t.vector_quantity("com", dim::length);
-  check_lever(t, "com", body.com, model);
+  check_lever(t, "com", body.com, model, diag);
   const std::optional<Vector3> inertia = t.optional_vector_quantity("inertia", dim::inertia);
   const toml::table* shape_table = t.optional_table("shape");
   if (inertia && shape_table) t.fail("shape", "both 'inertia' and 'shape' given, expected one of them");
@@ -100,7 +100,7 @@ void read_body(TableReader& t, Body& body, Model& model) {
     if (mass && shape_mass && std::abs(*shape_mass - *mass) > 0.01 * *mass)
       t.warn("shape",
              fmt::format("the shape weighs {:.4g} kg but mass is {:.4g} kg; using the stated mass", *shape_mass, *mass),
-             model.warnings);
+             diag.warnings);
     body.mass = mass.value_or(shape_mass.value_or(0));
     body.shape = shape;
     body.inertia = diagonal(principal_inertia(shape, body.mass));
@@ -122,13 +122,13 @@ void read_body(TableReader& t, Body& body, Model& model) {
   if (body.mass > kMaxMagnitude)
     t.fail("shape", fmt::format("the shape weighs {:g} kg, expected at most {:g} kg", body.mass, kMaxMagnitude));
   if (body.mass > kAbsurdMass)
-    t.warn("mass", fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", body.mass), model.warnings);
+    t.warn("mass", fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", body.mass), diag.warnings);
   body.payload = t.optional_bool("payload").value_or(false);
   body.source = t.position();
   t.finish();
 }
 
-void read_general_form(TableReader& root, Model& model) {
+void read_general_form(TableReader& root, Spec& model, Diagnostics& diag) {
   const toml::array* axes = root.optional_array("axis");
   if (!axes || axes->empty()) root.fail("axis", "missing, expected at least one [[axis]] table");
   if (axes->size() > 6) root.fail("axis", fmt::format("{} axes, expected 1 to 6", axes->size()));
@@ -138,7 +138,7 @@ void read_general_form(TableReader& root, Model& model) {
       root.fail_at(*axes->get(i), "axis", fmt::format("got {}, expected [[axis]] tables", type_name(*axes->get(i))));
     TableReader t(*at, root.file(), fmt::format("axis {}", i + 1));
     Axis axis;
-    read_axis(t, axis, model);
+    read_axis(t, axis, model, diag);
     if (model.axis_index(axis.name) >= 0)
       t.fail("name", fmt::format("axis {} appears twice, expected unique axis names", io::quoted(axis.name)));
     t.finish();
@@ -153,7 +153,7 @@ void read_general_form(TableReader& root, Model& model) {
                    fmt::format("got {}, expected [[body]] tables", type_name(*bodies->get(i))));
     TableReader t(*bt, root.file(), fmt::format("body {}", i + 1));
     Body body;
-    read_body(t, body, model);
+    read_body(t, body, model, diag);
     if (model.body_index(body.name) >= 0)
       t.fail("name", fmt::format("body {} appears twice, expected unique body names", io::quoted(body.name)));
     model.bodies.push_back(std::move(body));
@@ -162,13 +162,13 @@ void read_general_form(TableReader& root, Model& model) {
 
 }  // namespace
 
-void check_lever(TableReader& t, const std::string& key, const Vector3& p, Model& model) {
+void check_lever(TableReader& t, const std::string& key, const Vector3& p, Spec& model, Diagnostics& diag) {
   if (p.norm() > kAbsurdLength)
     t.warn(key, fmt::format("{:.4g} m from the reference is absurd for a gantry; check the unit", p.norm()),
-           model.warnings);
+           diag.warnings);
 }
 
-void read_drive(TableReader& t, Axis& axis, Model& model) {
+void read_drive(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag) {
   if (const toml::table* drive = t.optional_table("drive")) {
     TableReader d(*drive, t.file(), fmt::format("axis {} drive", io::quoted(axis.name)));
     if (auto count = d.optional_integer("count")) {
@@ -176,12 +176,12 @@ void read_drive(TableReader& t, Axis& axis, Model& model) {
       axis.drive.count = *count;
     }
     axis.drive.p_OD = d.optional_vector_quantity("at", dim::length).value_or(Vector3::Zero());
-    check_lever(d, "at", axis.drive.p_OD, model);
+    check_lever(d, "at", axis.drive.p_OD, model, diag);
     d.finish();
   }
 }
 
-void read_axis_motion(TableReader& t, Axis& axis, Model& model, bool origin_given_elsewhere) {
+void read_axis_motion(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag, bool origin_given_elsewhere) {
   axis.name = t.string("name");
   if (axis.name.empty()) t.fail("name", "empty, expected an axis name like \"X\"");
   axis.source = t.position();
@@ -214,7 +214,7 @@ void read_axis_motion(TableReader& t, Axis& axis, Model& model, bool origin_give
   if (!rotary && axis.range_max - axis.range_min > kAbsurdLength)
     t.warn("range",
            fmt::format("{:.4g} m of travel is absurd for a gantry; check the unit", axis.range_max - axis.range_min),
-           model.warnings);
+           diag.warnings);
   axis.v_max = t.quantity("v_max", vel);
   check_positive(t, "v_max", axis.v_max, vel, rotary ? "360 deg/s" : "120 m/min");
   const auto t_acc = t.optional_quantity("t_acc", dim::time);
@@ -239,7 +239,7 @@ void read_axis_motion(TableReader& t, Axis& axis, Model& model, bool origin_give
   if (t.has("jerk")) check_positive(t, "jerk", axis.jerk, jerk, rotary ? "200 rad/s^3" : "50 m/s^3");
 }
 
-void read_external_loads(TableReader& root, Model& model) {
+void read_external_loads(TableReader& root, Spec& model, Diagnostics& diag) {
   const toml::array* forces = root.optional_array("force");
   if (!forces) return;
   for (size_t i = 0; i < forces->size(); ++i) {
@@ -253,7 +253,7 @@ void read_external_loads(TableReader& root, Model& model) {
     ext.body = model.body_index(body);
     if (ext.body < 0) t.fail("body", fmt::format("no body named {}, expected one of the bodies", io::quoted(body)));
     ext.point = t.optional_vector_quantity("at", dim::length).value_or(model.bodies[ext.body].com);
-    check_lever(t, "at", ext.point, model);
+    check_lever(t, "at", ext.point, model, diag);
     ext.force = t.optional_vector_quantity("force", dim::force).value_or(Vector3::Zero());
     ext.moment = t.optional_vector_quantity("moment", dim::moment).value_or(Vector3::Zero());
     t.finish();
@@ -421,7 +421,7 @@ void check_nesting(std::string_view text, const std::string& file) {
 
 }  // namespace
 
-Model compile_scenario(std::string_view text, const std::string& file) {
+Spec read_scenario(std::string_view text, const std::string& file, Diagnostics& diag) {
   check_utf8_text(text, file);
   check_nesting(text, file);
   toml::table root_table;
@@ -432,7 +432,7 @@ Model compile_scenario(std::string_view text, const std::string& file) {
                      fmt::format("TOML syntax: {}, expected valid TOML", e.description()));
   }
   io::TableReader root(root_table, file, "scenario");
-  Model model;
+  Spec model;
   model.source_file = file;
   model.name = root.optional_string("name").value_or(file);
   model.gravity = root.quantity_or("gravity", dim::acceleration, 9.81);
@@ -444,22 +444,31 @@ Model compile_scenario(std::string_view text, const std::string& file) {
   if (const toml::table* scheme = root.optional_table("scheme")) {
     if (root.has("body"))
       root.fail("body", "the [scheme] form takes its bodies from [scheme.masses], expected no [[body]]");
-    io::compile_scheme_form(root, *scheme, model);
+    io::compile_scheme_form(root, *scheme, model, diag);
   } else {
-    io::read_general_form(root, model);
+    io::read_general_form(root, model, diag);
   }
-  io::read_external_loads(root, model);
-  io::read_cycle(root, model);
+  io::read_external_loads(root, model, diag);
+  io::read_cycle(root, model, diag);
   root.finish();
-  try {
-    finalize_model(model);
-  } catch (const PreconditionError& e) {
-    throw InputError(SourcePosition{file, 0, 0}, e.what());  // compile checks first: should not happen
-  }
   return model;
 }
 
-Model load_scenario_file(const std::string& path) {
+Model compile_scenario(std::string_view text, const std::string& file, Diagnostics& diag) {
+  const Spec spec = read_scenario(text, file, diag);
+  try {
+    return compile(spec, diag);
+  } catch (const PreconditionError& e) {
+    throw InputError(SourcePosition{file, 0, 0}, e.what());  // the reader checks first: should not happen
+  }
+}
+
+Model compile_scenario(std::string_view text, const std::string& file) {
+  Diagnostics ignored;
+  return compile_scenario(text, file, ignored);
+}
+
+Model load_scenario_file(const std::string& path, Diagnostics& diag) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError({path, 0, 0}, "is a directory, expected a scenario file");
@@ -478,7 +487,12 @@ Model load_scenario_file(const std::string& path) {
   }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError({path, 1, 1}, "the file is empty, expected a scenario");
-  return compile_scenario(text, path);
+  return compile_scenario(text, path, diag);
+}
+
+Model load_scenario_file(const std::string& path) {
+  Diagnostics ignored;
+  return load_scenario_file(path, ignored);
 }
 
 }  // namespace gantry

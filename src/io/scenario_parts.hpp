@@ -1,7 +1,8 @@
 // Pieces of the scenario compiler shared by the general form and the [scheme] form (private).
 #pragma once
 
-#include "gantry/model/model.hpp"
+#include "gantry/core/diagnostics.hpp"
+#include "gantry/model/spec.hpp"
 #include "toml_reader.hpp"
 
 namespace gantry::io {
@@ -11,13 +12,13 @@ constexpr double kAbsurdLength = 1000;  // m
 constexpr double kAbsurdMass = 1e6;     // kg
 
 // warns when a point is absurdly far from the reference
-void check_lever(TableReader& t, const std::string& key, const Vector3& p, Model& model);
+void check_lever(TableReader& t, const std::string& key, const Vector3& p, Spec& model, Diagnostics& diag);
 
 // name, kind, direction, origin (rotary), range, v_max, t_acc | a_max, d_max: the motion of an axis
-void read_axis_motion(TableReader& t, Axis& axis, Model& model, bool origin_given_elsewhere = false);
+void read_axis_motion(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag, bool origin_given_elsewhere = false);
 
 // [axis.drive]: count, at
-void read_drive(TableReader& t, Axis& axis, Model& model);
+void read_drive(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag);
 
 // [axis.guide], [axis.pinion], [axis.gearbox], [axis.motor], [axis.encoder], [axis.servo_drive]:
 // the components named for sizing; needs the axis' kind and rollers already read
@@ -26,13 +27,13 @@ void read_components(TableReader& t, Axis& axis);
 void mark_component_keys(TableReader& t);
 
 // the [scheme] form: letters, masses, axis-4 data, with [[axis]] X, Y, Z, C for the motion
-void compile_scheme_form(TableReader& root, const toml::table& scheme, Model& model);
+void compile_scheme_form(TableReader& root, const toml::table& scheme, Spec& model, Diagnostics& diag);
 
 // [[force]] entries, needing the bodies already in the model
-void read_external_loads(TableReader& root, Model& model);
+void read_external_loads(TableReader& root, Spec& model, Diagnostics& diag);
 
 // [cycle] with its [[cycle.move]] entries, needing the axes already in the model
-void read_cycle(TableReader& root, Model& model);
+void read_cycle(TableReader& root, Spec& model, Diagnostics& diag);
 
 std::string quoted(const std::string& s);
 

@@ -151,9 +151,9 @@ void check_direction(TableReader& t, const Axis& axis, const Vector3& expected, 
 
 }  // namespace
 
-void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Model& model) {
+void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Spec& model, Diagnostics& diag) {
   TableReader t(scheme_table, root.file(), "scheme");
-  const PaperScheme s = read_letters(t, model.warnings);
+  const PaperScheme s = read_letters(t, diag.warnings);
 
   TableReader* masses_reader = nullptr;
   const toml::table* mt = t.optional_table("masses");
@@ -169,7 +169,7 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
     if (m[k] < kMinPositive) masses_reader->fail(names[k], too_small(m[k], dim::mass));
     if (m[k] > kAbsurdMass)
       masses_reader->warn(names[k], fmt::format("{:.4g} kg is absurd for a gantry body; check the unit", m[k]),
-                          model.warnings);
+                          diag.warnings);
   }
   masses.finish();
 
@@ -194,11 +194,11 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
     if (i == 3 && at.has("origin"))
       at.fail("origin",
               "the [scheme] form puts axis 'C' through the orientation system's mass centre, expected no 'origin'");
-    read_axis_motion(at, axis, model, /*origin_given_elsewhere=*/i == 3);
+    read_axis_motion(at, axis, model, diag, /*origin_given_elsewhere=*/i == 3);
     if (axis.name != axis_names[i])
       at.fail("name", fmt::format("axis {} is '{}', expected '{}' (the [scheme] form has X, Y, Z, C in that order)",
                                   i + 1, axis.name, axis_names[i]));
-    read_drive(at, axis, model);
+    read_drive(at, axis, model, diag);
     mark_component_keys(at);  // read once the rollers exist, below
     const Vector3 dir[4] = {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ(), Vector3::UnitZ()};
     check_direction(at, axis, dir[i], i == 3 ? AxisKind::rotary : AxisKind::linear);
@@ -249,7 +249,7 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
           "scheme",
           fmt::format("the axis-4 object shape weighs {:.4g} kg but masses.object is {:.4g} kg; using the stated mass",
                       *a4.object_mass, m[0]),
-          model.warnings);
+          diag.warnings);
   }
   Body effector = body("effector", "effector", 3, m[1], C2);
   // the paper gives only J about the C axis; for a rotation about the vertical the others do not enter
@@ -260,7 +260,7 @@ void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Mod
       root.warn(
           "scheme",
           fmt::format("the effector body and fingers weigh {:.4g} kg but masses.effector is {:.4g} kg", total, m[1]),
-          model.warnings);
+          diag.warnings);
   }
   model.bodies.push_back(object);
   model.bodies.push_back(effector);

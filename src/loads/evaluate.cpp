@@ -1,6 +1,7 @@
 #include "gantry/loads/evaluate.hpp"
 
 #include "gantry/loads/preconditions.hpp"
+#include "gantry/model/finalize.hpp"
 #include "unchecked.hpp"
 
 namespace gantry {
@@ -13,7 +14,9 @@ Data::Data(const Model& model)
       a0_W(model.axes.size(), Vector3::Zero()),
       link_load_W(model.axes.size()),
       axis(model.axes.size()) {
-  GANTRY_THROW_UNLESS(model.finalized, "the model must be finalized (finalize_model) before it is evaluated");
+  GANTRY_THROW_UNLESS(derived_fits(model),
+                      "the model's derived data does not match its description: compile it (compile, or "
+                      "finalize_model after a change) before it is evaluated");
   for (size_t k = 0; k < model.axes.size(); ++k) axis[k].rollers.resize(model.axes[k].rollers.size());
 }
 

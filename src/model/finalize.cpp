@@ -1,5 +1,7 @@
 #include "gantry/model/finalize.hpp"
 
+#include "gantry/model/spec.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/QR>
@@ -159,7 +161,32 @@ void finalize_model(Model& model) {
     fixed.insert(fixed.end(), payload.begin(), payload.end());
     axis.carried_all = lump(fixed);
   }
-  model.finalized = true;
+  model.compiled_ = true;
+}
+
+bool derived_fits(const Model& model) {
+  if (!model.compiled_) return false;
+  bool turns = false;
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& axis = model.axes[k];
+    turns = turns || axis.kind == AxisKind::rotary;
+    if (axis.frame_turns != turns) return false;
+    Eigen::Index unknowns = 0;
+    for (const Roller& r : axis.rollers) unknowns += r.has_axial ? 2 : 1;
+    if (axis.guide.A.cols() != unknowns) return false;
+    double mass = 0;
+    for (const Body& b : model.bodies)
+      if (b.axis == k) mass += b.mass;
+    if (std::abs(axis.carried_all.mass - mass) > 1e-12 * std::max(1.0, mass)) return false;
+  }
+  return true;
+}
+
+Model compile(const Spec& spec, Diagnostics& /*diagnostics*/) {
+  Model model;
+  static_cast<Description&>(model) = spec;
+  finalize_model(model);
+  return model;
 }
 
 }  // namespace gantry

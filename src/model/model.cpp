@@ -4,13 +4,13 @@
 
 namespace gantry {
 
-int Model::axis_index(const std::string& n) const {
+int Description::axis_index(const std::string& n) const {
   for (int k = 0; k < n_axes(); ++k)
     if (axes[k].name == n) return k;
   return -1;
 }
 
-int Model::body_index(const std::string& n) const {
+int Description::body_index(const std::string& n) const {
   for (int b = 0; b < static_cast<int>(bodies.size()); ++b)
     if (bodies[b].name == n) return b;
   return -1;

@@ -19,7 +19,10 @@ namespace gantry {
 
 CyclePlan plan_cycle(const Model& model) {
   GANTRY_THROW_UNLESS(model.cycle.has_value(), "the model has no [cycle]");
-  const Cycle& c = *model.cycle;
+  return plan_cycle(model, *model.cycle);
+}
+
+CyclePlan plan_cycle(const Model& model, const Cycle& c) {
   const size_t n = model.axes.size();
   CyclePlan plan;
   std::vector<double> at = c.start;

@@ -295,12 +295,10 @@ std::string report_html(const Model& model, const CatalogSet& catalogs, const Re
   Data data(model);
   evaluate_loads(model, state, data);
   const Envelope env = compute_envelope(model);
-  Model with_cycle = model;
   const bool default_cycle = !model.cycle;
-  if (default_cycle) with_cycle.cycle = full_stroke_cycle(model);
-  const CyclePlan plan = plan_cycle(with_cycle);
-  const LoadHistory history = compute_load_history(with_cycle, plan, options.rate_Hz);
-  RobotSizing sizing = size_robot(with_cycle, catalogs, env, plan, history);
+  const CyclePlan plan = plan_cycle(model, default_cycle ? full_stroke_cycle(model) : *model.cycle);
+  const LoadHistory history = compute_load_history(model, plan, options.rate_Hz);
+  RobotSizing sizing = size_robot(model, catalogs, env, plan, history);
   sizing.default_cycle = default_cycle;
 
   std::string page = fmt::format(
@@ -309,16 +307,16 @@ std::string report_html(const Model& model, const CatalogSet& catalogs, const Re
       "envelope, motion cycle and component sizing by gantry-loads (Nicolescu &amp; Coman's calculus algorithm). "
       "Scenario: {2}.</p>\n",
       esc(model.name), kStyle, esc(model.source_file));
-  if (!model.warnings.empty()) {
+  if (!options.input_warnings.empty()) {
     page += "<ul>";
-    for (const std::string& w : model.warnings) page += "<li>" + esc(w) + "</li>";
+    for (const std::string& w : options.input_warnings) page += "<li>" + esc(w) + "</li>";
     page += "</ul>\n";
   }
   page += input_section(model);
   page += scheme_section(model, state, data);
   page += loads_section(model, state, data);
   page += envelope_section(model, env);
-  page += cycle_section(with_cycle, plan, history, default_cycle);
+  page += cycle_section(model, plan, history, default_cycle);
   page += sizing_section(model, sizing);
   page += kFormulas;
   return page + "</body></html>\n";

@@ -88,12 +88,13 @@ TEST(Reference, EmbeddedTextIsDataFp4Toml) {
 }
 
 TEST(Reference, CompilesToFourAxes) {
-  const Model m = load_reference();
+  Diagnostics diag;
+  const Model m = compile_scenario(embedded_fp4_toml(), kReferenceFile, diag);
   EXPECT_EQ(m.name, "GUDEL FP 4 reference (assumed data)");
   EXPECT_EQ(m.source_file, "fp4.toml");
   EXPECT_DOUBLE_EQ(m.gravity, 9.81);
   EXPECT_DOUBLE_EQ(m.friction, 0.01);
-  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+  EXPECT_TRUE(diag.warnings.empty()) << diag.warnings.front();
   ASSERT_EQ(m.n_axes(), 4);
   const char* names[4] = {"X", "Y", "Z", "C"};
   const char* centres[4] = {"O3", "O2", "O1", "O4"};
@@ -317,10 +318,11 @@ TEST(GeneralForm, ReferenceReadsBackBitIdentical) {
   const std::string text = general_form_toml(reference);
   EXPECT_EQ(text.find("[scheme]"), std::string::npos);
   EXPECT_NE(text.find("[[body]]"), std::string::npos);
-  const Model back = compile_scenario(text, "general.toml");
+  Diagnostics diag;
+  const Model back = compile_scenario(text, "general.toml", diag);
   EXPECT_FALSE(back.scheme.has_value());
   EXPECT_EQ(back.source_file, "general.toml");
-  EXPECT_TRUE(back.warnings.empty());
+  EXPECT_TRUE(diag.warnings.empty());
   expect_same_model(reference, back);
 }
 
@@ -538,13 +540,14 @@ com = ["10 mm", "0 mm", "-20 mm"]
 )";
 
 TEST(GeneralForm, MinimalScenario) {
-  const Model m = compile_scenario(kMinimal, "minimal.toml");
+  Diagnostics diag;
+  const Model m = compile_scenario(kMinimal, "minimal.toml", diag);
   EXPECT_EQ(m.name, "minimal.toml");  // no name: the file names it
   EXPECT_EQ(m.source_file, "minimal.toml");
   EXPECT_DOUBLE_EQ(m.gravity, 9.81);
   EXPECT_DOUBLE_EQ(m.friction, 0);
   EXPECT_FALSE(m.scheme.has_value());
-  EXPECT_TRUE(m.warnings.empty());
+  EXPECT_TRUE(diag.warnings.empty());
   EXPECT_TRUE(m.loads.empty());
   ASSERT_EQ(m.n_axes(), 1);
   const Axis& z = m.axes[0];
@@ -600,9 +603,10 @@ shape = { box = { size = ["1 m", "0.1 m", "0.1 m"], density = "1000 kg/m^3" } }
 TEST(GeneralForm, AbsurdValuesWarn) {
   std::string text = kMinimal;
   text.replace(text.find("\"10 kg\""), 7, "\"2000 t\"");
-  const Model m = compile_scenario(text, "heavy.toml");
-  ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_EQ(m.warnings[0],
+  Diagnostics diag;
+  const Model m = compile_scenario(text, "heavy.toml", diag);
+  ASSERT_EQ(diag.warnings.size(), 1u);
+  EXPECT_EQ(diag.warnings[0],
             "heavy.toml:12:8: warning: body 1: 'mass': 2e+06 kg is absurd for a gantry body; check the unit");
 }
 
@@ -717,11 +721,12 @@ TEST(CompileScenario, MagnitudeBoundsAreInclusive) {
   text.replace(text.find("\"10 kg\""), 7, "\"1e12 kg\"");
   text.replace(text.find("\"30 m/min\""), 10, "\"1e-12 m/s\"");
   text.replace(text.find("\"0.5 s\""), 7, "\"1 s\"");
-  const Model m = compile_scenario(text, "edges.toml");
+  Diagnostics diag;
+  const Model m = compile_scenario(text, "edges.toml", diag);
   EXPECT_DOUBLE_EQ(m.bodies[0].mass, 1e12);
   EXPECT_DOUBLE_EQ(m.axes[0].a_max, 1e-12);
-  ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_EQ(m.warnings[0],
+  ASSERT_EQ(diag.warnings.size(), 1u);
+  EXPECT_EQ(diag.warnings[0],
             "edges.toml:12:8: warning: body 1: 'mass': 1e+12 kg is absurd for a gantry body; check the unit");
   std::string over = text;
   over.replace(over.find("\"1e12 kg\""), 9, "\"1.000001e12 kg\"");
@@ -777,7 +782,8 @@ body = "heavy"
 at = ["0 m", "4 km", "0 m"]
 force = ["0 N", "0 N", "1 N"]
 )";
-  const Model m = compile_scenario(text, "far.toml");
+  Diagnostics diag;
+  const Model m = compile_scenario(text, "far.toml", diag);
   const std::vector<std::string> expected = {
       "far.toml:5:9: warning: axis 1: 'range': 1e+04 m of travel is absurd for a gantry; check the unit",
       "far.toml:8:13: warning: axis 1: 'centre_at': 5000 m from the reference is absurd for a gantry; check the unit",
@@ -789,7 +795,7 @@ force = ["0 N", "0 N", "1 N"]
       "far.toml:39:8: warning: body 1: 'mass': 1e+09 kg is absurd for a gantry body; check the unit",
       "far.toml:43:6: warning: force 1: 'at': 4000 m from the reference is absurd for a gantry; check the unit",
   };
-  EXPECT_EQ(m.warnings, expected);
+  EXPECT_EQ(diag.warnings, expected);
 }
 
 TEST(SchemeForm, AbsurdLettersWarn) {
@@ -797,11 +803,12 @@ TEST(SchemeForm, AbsurdLettersWarn) {
   const size_t l = text.find("\nl = ");
   ASSERT_NE(l, std::string::npos);
   text.replace(l + 1, text.find('\n', l + 1) - l - 1, "l = \"4 km\"");
-  const Model m = compile_scenario(text, "fp4.toml");
-  ASSERT_EQ(m.warnings.size(), 1u);
-  EXPECT_NE(m.warnings[0].find("warning: scheme: 'l': 4000 m is absurd for a gantry; check the unit"),
+  Diagnostics diag;
+  const Model m = compile_scenario(text, "fp4.toml", diag);
+  ASSERT_EQ(diag.warnings.size(), 1u);
+  EXPECT_NE(diag.warnings[0].find("warning: scheme: 'l': 4000 m is absurd for a gantry; check the unit"),
             std::string::npos)
-      << m.warnings[0];
+      << diag.warnings[0];
 }
 
 // ---- every file of tests/data/invalid ----

@@ -5,17 +5,25 @@
 #include <string>
 #include <string_view>
 
+#include "gantry/core/diagnostics.hpp"
 #include "gantry/model/model.hpp"
+#include "gantry/model/spec.hpp"
 
 namespace gantry {
 
 // Largest scenario file accepted, a guard against feeding the tool a wrong file.
 constexpr size_t kMaxScenarioBytes = 4 * 1024 * 1024;
 
-// Compiles TOML text; `file` names it in error messages. Throws InputError on every mistake.
+// Reads TOML text into the Spec it describes; `file` names it in error messages. Throws
+// InputError on every mistake; questionable but accepted values go to `diagnostics`.
+Spec read_scenario(std::string_view text, const std::string& file, Diagnostics& diagnostics);
+
+// read_scenario, then compile. Without `diagnostics` the warnings are dropped.
+Model compile_scenario(std::string_view text, const std::string& file, Diagnostics& diagnostics);
 Model compile_scenario(std::string_view text, const std::string& file);
 
 // Reads and compiles a file (must exist, be UTF-8 text, not empty, at most kMaxScenarioBytes).
+Model load_scenario_file(const std::string& path, Diagnostics& diagnostics);
 Model load_scenario_file(const std::string& path);
 
 // The embedded GUDEL FP 4 reference (data/fp4.toml, in the [scheme] form).

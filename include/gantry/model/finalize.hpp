@@ -11,4 +11,8 @@ namespace gantry {
 // axis' source position, naming the component), and builds Axis::guide.
 void finalize_model(Model& model);
 
+// Whether the model's derived members match its description (finalize_model has run since the
+// last change of its axes, rollers or bodies): what Data's constructor checks.
+bool derived_fits(const Model& model);
+
 }  // namespace gantry

@@ -109,9 +109,11 @@ struct PaperScheme {
   double L1 = 0, L2 = 0, L3 = 0, B1 = 0, B2 = 0, B3 = 0;
 };
 
-struct Model {
+// What a robot is described by, whether as a file says it (Spec, gantry/model/spec.hpp) or
+// compiled (Model): the chain, its bodies and loads, the paper's scheme and the cycle.
+struct Description {
   std::string name;
-  std::string source_file;  // the file it was compiled from ("<fp4>" for the embedded one)
+  std::string source_file;  // the file it was read from ("fp4.toml" for the embedded one)
   double gravity = 9.81;    // magnitude, along -Z [m/s^2]
   double friction = 0;      // rolling friction coefficient of the guides [-]
   std::vector<Axis> axes;   // chain order, base outwards
@@ -119,8 +121,6 @@ struct Model {
   std::vector<ExternalLoad> loads;
   std::optional<PaperScheme> scheme;  // present when the file used the [scheme] form
   std::optional<Cycle> cycle;         // present when the file describes a motion cycle
-  std::vector<std::string> warnings;  // questionable but accepted input, with file positions
-  bool finalized = false;             // set by finalize_model, which the algorithms need
 
   int n_axes() const { return static_cast<int>(axes.size()); }
   Vector3 gravity_W() const { return {0, 0, -gravity}; }
@@ -128,5 +128,20 @@ struct Model {
   int axis_index(const std::string& name) const;
   int body_index(const std::string& name) const;
 };
+
+// The robot compiled: a Description whose derived members (each axis' RollerSystem, lumped bodies
+// and frame_turns) are built, by compile (from a Spec) or by finalize_model (for a Model put
+// together in code). The algorithms take it as const Model&.
+struct Model : Description {
+ private:
+  // set by finalize_model alone: a default-constructed Model has nothing derived, and an axis
+  // without rollers or bodies looks the same built or not (derived_fits checks the rest)
+  friend void finalize_model(Model& model);
+  friend bool derived_fits(const Model& model);
+  bool compiled_ = false;
+};
+
+void finalize_model(Model& model);
+bool derived_fits(const Model& model);
 
 }  // namespace gantry

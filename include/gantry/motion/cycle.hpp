@@ -31,6 +31,8 @@ struct CyclePlan {
 // a move all take the slowest one's time (plan_with_duration), else each its own optimum.
 // Throws PreconditionError when the model has no cycle.
 CyclePlan plan_cycle(const Model& model);
+// The same for a cycle given apart (the full-stroke default of a scenario without one).
+CyclePlan plan_cycle(const Model& model, const Cycle& cycle);
 
 // Positions, velocities, accelerations and payload at time t (clamped to the cycle). `state` must
 // be sized for the model (State::rest); nothing is allocated. Throws PreconditionError for a

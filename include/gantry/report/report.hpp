@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gantry/model/model.hpp"
 #include "gantry/sizing/catalog_set.hpp"
@@ -13,7 +14,8 @@
 namespace gantry {
 
 struct ReportOptions {
-  double rate_Hz = 200;  // sampling of the cycle's plots and history
+  double rate_Hz = 200;                     // sampling of the cycle's plots and history
+  std::vector<std::string> input_warnings;  // of reading the scenario (Diagnostics), listed first
 };
 
 // Computes everything (loads in the paper's sense case, envelope, cycle or the full-stroke default,
