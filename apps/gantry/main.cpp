@@ -305,6 +305,8 @@ int run_example(bool general, const std::string& output) {
 
 }  // namespace
 
+// Long on purpose: the command line is declared here whole (CLI11), subcommand after subcommand,
+// as README lists it; the work of each is in its run_ function above.
 int main(int argc, char** argv) {
   CLI::App app{"gantry: gravitational and inertial loads on the axes of gantry robots (Nicolescu & Coman's method)"};
   app.require_subcommand(1);

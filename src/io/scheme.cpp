@@ -151,6 +151,9 @@ void check_direction(TableReader& t, const Axis& axis, const Vector3& expected, 
 
 }  // namespace
 
+// One function, long on purpose: it is the paper's section 3.3 (Figs. 4 to 7) turned into the
+// model's axes, centres, rollers and bodies letter by letter, in the paper's order, so that each
+// line can be checked against the figure it comes from (paper-notes.md gives the coordinates).
 void compile_scheme_form(TableReader& root, const toml::table& scheme_table, Spec& model, Diagnostics& diag) {
   TableReader t(scheme_table, root.file(), "scheme");
   const PaperScheme s = read_letters(t, diag.warnings);

@@ -153,6 +153,8 @@ double dual_value(const Vector6& b, const Vector6& u, const RollerVector& x) {
 
 }  // namespace
 
+// One function, a little long on purpose: the warm start, the piece scan and the least-squares
+// fall-back share the scaled load and its tolerances, and read best as one sequence.
 RollerSolution solve_roller_reactions(const RollerSystem& s, const Vector6& b_raw, int* piece_hint) {
   const ScaledLoad sl = scaled_load(s, b_raw.data());
   const Vector6 b = Eigen::Map<const Vector6>(sl.b);

@@ -9,6 +9,9 @@
 
 namespace gantry::envelope_detail {
 
+// One function, long on purpose: the box evaluation (a lambda) and the best-first loop share the
+// phases, gradients and curvature bounds of the current box, which they would otherwise pass
+// around as eight buffers.
 void search_affine(const Plan& p, const Series& ser, int cs, int j, double sign, double tol, long max_boxes,
                    long& total_boxes, Best& best) {
   long boxes = 0;
