@@ -49,7 +49,7 @@ std::vector<std::optional<double>> per_axis(TableReader& t, const std::string& k
 
 // One function, long on purpose: it reads [cycle] key by key in the order docs/input-format.md
 // lists them, each with its check and message, so that the two read side by side.
-void read_cycle(TableReader& root, Spec& model, Diagnostics& diag) {
+void read_cycle(TableReader& root, Spec& model, Diagnostics& /*diag*/) {
   const toml::table* table = root.optional_table("cycle");
   if (!table) return;
   TableReader t(*table, root.file(), "cycle");

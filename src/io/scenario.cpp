@@ -162,7 +162,7 @@ void read_general_form(TableReader& root, Spec& model, Diagnostics& diag) {
 
 }  // namespace
 
-void check_lever(TableReader& t, const std::string& key, const Vector3& p, Spec& model, Diagnostics& diag) {
+void check_lever(TableReader& t, const std::string& key, const Vector3& p, Spec& /*model*/, Diagnostics& diag) {
   if (p.norm() > kAbsurdLength)
     t.warn(key, fmt::format("{:.4g} m from the reference is absurd for a gantry; check the unit", p.norm()),
            diag.warnings);
@@ -181,7 +181,7 @@ void read_drive(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag) {
   }
 }
 
-void read_axis_motion(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag, bool origin_given_elsewhere) {
+void read_axis_motion(TableReader& t, Axis& axis, Spec& /*model*/, Diagnostics& diag, bool origin_given_elsewhere) {
   axis.name = t.string("name");
   if (axis.name.empty()) t.fail("name", "empty, expected an axis name like \"X\"");
   axis.source = t.position();

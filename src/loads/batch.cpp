@@ -60,6 +60,8 @@ const double* quantity_lanes(const LoadQuantity& q, const unchecked::DataX4& d) 
       return lane0(a.centre[3 + r]);
     case QuantityKind::drive:
       return lane0(a.drive);
+    case QuantityKind::drive_share:
+      return lane0(a.per_drive[r].force_N);
     case QuantityKind::roller_radial:
       return lane0(a.rollers[r].radial_N);
     case QuantityKind::roller_axial:

@@ -71,9 +71,9 @@ Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, En
 
   for (QuantityEnvelope& q : env.quantities) {
     if (q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial) continue;
-    const int j = q.kind == QuantityKind::drive
-                      ? drive_rec(n, q.axis)
-                      : centre_rec(q.axis, q.index + (q.kind == QuantityKind::centre_moment ? 3 : 0));
+    const int j = q.kind == QuantityKind::drive         ? drive_rec(n, q.axis)
+                  : q.kind == QuantityKind::drive_share ? p.share_first[q.axis] + q.index
+                                                        : centre_rec(q.axis, q.index + (q.kind == QuantityKind::centre_moment ? 3 : 0));
     const double tol = options.tolerance * ser.scale[j] + 1e-12;
     for (const double sign : {1.0, -1.0}) {
       Best best{-kInf, -kInf, 0, 0, {}};

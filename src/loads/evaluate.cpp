@@ -17,7 +17,10 @@ Data::Data(const Model& model)
   GANTRY_THROW_UNLESS(derived_fits(model),
                       "the model's derived data does not match its description: compile it (compile, or "
                       "finalize_model after a change) before it is evaluated");
-  for (size_t k = 0; k < model.axes.size(); ++k) axis[k].rollers.resize(model.axes[k].rollers.size());
+  for (size_t k = 0; k < model.axes.size(); ++k) {
+    axis[k].rollers.resize(model.axes[k].rollers.size());
+    axis[k].per_drive_N.resize(static_cast<size_t>(model.axes[k].drive.count));
+  }
 }
 
 void evaluate_loads(const Model& model, const State& state, Data& data) {

@@ -20,8 +20,10 @@ DataX4::DataX4(const Model& model)
       link_force(model.axes.size(), zero3()),
       link_moment(model.axes.size(), zero3()),
       axis(model.axes.size()) {
-  for (size_t k = 0; k < model.axes.size(); ++k)
+  for (size_t k = 0; k < model.axes.size(); ++k) {
     axis[k].rollers.assign(model.axes[k].rollers.size(), RollerLoadX4{splat(0), splat(0)});
+    axis[k].per_drive.assign(static_cast<size_t>(model.axes[k].drive.count), DriveForceX4{splat(0)});
+  }
 }
 
 namespace {
@@ -75,6 +77,9 @@ struct LaneSteps {
   V3x4 centre_moment(int k) const {
     const Lanes4* c = d.axis[static_cast<size_t>(k)].centre;
     return {c[3], c[4], c[5]};
+  }
+  GANTRY_HOT_INLINE void set_per_drive(int k, int i, Lanes4 f) {
+    d.axis[static_cast<size_t>(k)].per_drive[static_cast<size_t>(i)].force_N = f;
   }
   GANTRY_HOT_INLINE void set_centre(int k, const V3x4& /*p_WO*/, const V3x4& F, const V3x4& M_) {
     Lanes4* out = d.axis[static_cast<size_t>(k)].centre;
@@ -146,6 +151,7 @@ GANTRY_HOT_INLINE void distribute(const Model& model, LaneSteps& w, int k) {
   AxisLoadsX4& out = w.d.axis[k];
   V3x4 guide_F, M;
   drive_share_step(model, w, k, out.drive, guide_F, M);
+  per_drive_step(model, w, k, out.drive, M);
   const Lanes4 raw[6] = {-guide_F.x, -guide_F.y, -guide_F.z, -M.x, -M.y, -M.z};
   Lanes4 radial_sum = splat(0);
   const size_t n_rollers = axis.rollers.size();

@@ -28,12 +28,16 @@ struct AxisStateX4 {
 struct RollerLoadX4 {
   Lanes4 radial_N, axial_N;  // (axial 0 for a roller without one)
 };
+struct DriveForceX4 {
+  Lanes4 force_N;  // one parallel drive's (AxisLoads::per_drive_N)
+};
 // what the history keeps of one axis' results (AxisLoads), a lane per state
 struct AxisLoadsX4 {
   Lanes4 centre[6];  // centre_load_W: force x, y, z, then moment x, y, z [N, N*m]
   Lanes4 drive;
   Lanes4 friction_N;
   std::vector<RollerLoadX4> rollers;
+  std::vector<DriveForceX4> per_drive;
   bool balanced = true;   // in every lane
   int roller_piece = -1;  // warm start, as AxisLoads::roller_piece
 };

@@ -24,6 +24,12 @@ std::vector<LoadQuantity> load_quantities(const Model& model) {
   }
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& a = model.axes[k];
+    if (a.kind == AxisKind::linear && a.drive.count > 1)
+      for (int i = 0; i < a.drive.count; ++i)
+        out.push_back({fmt::format("drives.{}.per_drive_N.{}", a.name, i + 1), "N", QuantityKind::drive_share, k, i});
+  }
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const Axis& a = model.axes[k];
     for (size_t i = 0; i < a.rollers.size(); ++i) {
       const int r = static_cast<int>(i);
       out.push_back(
@@ -40,6 +46,7 @@ size_t quantity_count(const Model& model) {
   size_t count = 0;
   for (const Axis& a : model.axes) {
     count += 7;  // the centre's six components and the drive
+    if (a.kind == AxisKind::linear && a.drive.count > 1) count += static_cast<size_t>(a.drive.count);
     for (const Roller& r : a.rollers) count += r.has_axial ? 2 : 1;
   }
   return count;
@@ -50,9 +57,11 @@ const double& quantity_ref(const LoadQuantity& q, const Data& data) {
                       "the quantity's axis is not in data");
   const AxisLoads& a = data.axis[static_cast<size_t>(q.axis)];
   const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
-  GANTRY_THROW_UNLESS(
-      roller ? q.index >= 0 && static_cast<size_t>(q.index) < a.rollers.size() : q.index >= 0 && q.index < 3,
-      "the quantity's component or roller is not in data");
+  const size_t limit = roller                                  ? a.rollers.size()
+                       : q.kind == QuantityKind::drive_share ? a.per_drive_N.size()
+                                                             : 3;
+  GANTRY_THROW_UNLESS(q.index >= 0 && static_cast<size_t>(q.index) < limit,
+                      "the quantity's component, drive or roller is not in data");
   switch (q.kind) {
     case QuantityKind::centre_force:
       return a.centre_load_W.force[q.index];
@@ -60,6 +69,8 @@ const double& quantity_ref(const LoadQuantity& q, const Data& data) {
       return a.centre_load_W.moment[q.index];
     case QuantityKind::drive:
       return a.drive;
+    case QuantityKind::drive_share:
+      return a.per_drive_N[static_cast<size_t>(q.index)];
     case QuantityKind::roller_radial:
       return a.rollers[static_cast<size_t>(q.index)].radial_N;
     case QuantityKind::roller_axial:

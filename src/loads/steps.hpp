@@ -275,6 +275,21 @@ GANTRY_HOT_INLINE void drive_share_step(const Model& model, const W& w, int k, t
   guide_M = M;
 }
 
+// Each parallel drive's force (Drive::couple_map): the equal share of the drive force and its
+// share of the guide moment M (carrier frame) that the drives hold as a couple. A rotary axis'
+// drives share its torque equally.
+template <class W>
+GANTRY_HOT_INLINE void per_drive_step(const Model& model, W& w, int k, const typename W::S& drive,
+                                      const typename W::V& guide_M) {
+  using S = typename W::S;
+  const Drive& d = model.axes[k].drive;
+  const S equal = drive * (1.0 / d.count);
+  for (int i = 0; i < d.count; ++i) {
+    const Vector3 row = d.couple_map.row(i).transpose();
+    w.set_per_drive(k, i, equal + dot(guide_M, row));
+  }
+}
+
 // ---- Data as a workspace of the scalar family ----
 
 // What the steps read of an evaluation in Data (body_load_W reads one body's load from it alone).
@@ -350,6 +365,9 @@ struct ScalarSteps : ScalarView {
   GANTRY_HOT_INLINE void add_link_load(int k, const Vector3& f, const Vector3& m) {
     out_link_load_[k].force += f;
     out_link_load_[k].moment += m;
+  }
+  GANTRY_HOT_INLINE void set_per_drive(int k, int i, double f) {
+    out_axis_[k].per_drive_N[static_cast<size_t>(i)] = f;
   }
   GANTRY_HOT_INLINE void set_centre(int k, const Vector3& p_WO, const Vector3& F, const Vector3& M_) {
     AxisLoads& out = out_axis_[k];

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/QR>
+#include <string>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -45,6 +46,34 @@ std::string uncarried_components(const RollerSystem& s, const Vector6& drive_dir
     out += component_name(c);
   }
   return out;
+}
+
+// The couple map of the parallel drives (Drive::couple_map): the least-norm forces f' along the
+// axis, summing to zero, whose couple sum (q_i x d) f'_i cancels the part of the guide moment M
+// that such couples can produce (q_i: drive i's point from the drives' mean). The pseudo-inverse
+// of A = [1 ... 1; q_1 x d ... q_n x d] applied to (0, -M): for two drives at +-L/2 across the
+// axis, f' = -+ M / L.
+void build_drive_split(Axis& axis, const std::string& where) {
+  Drive& d = axis.drive;
+  const auto n = static_cast<Eigen::Index>(d.count);
+  d.couple_map = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(n, 3);
+  if (d.points.empty()) return;
+  GANTRY_THROW_UNLESS(d.points.size() == static_cast<size_t>(d.count),
+                      fmt::format("{}: {} drive points for {} drives", where, d.points.size(), d.count));
+  Vector3 mean = Vector3::Zero();
+  for (const Vector3& p : d.points) {
+    GANTRY_THROW_UNLESS(finite(p), where + ": drive points must be finite");
+    mean += p / static_cast<double>(d.count);
+  }
+  d.p_OD = mean;
+  if (d.share != DriveShare::lever || axis.kind != AxisKind::linear) return;
+  Eigen::MatrixXd A(4, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    A(0, i) = 1;
+    A.block<3, 1>(1, i) = (d.points[static_cast<size_t>(i)] - mean).cross(axis.direction);
+  }
+  const Eigen::MatrixXd pinv = A.completeOrthogonalDecomposition().pseudoInverse();  // n x 4
+  d.couple_map = -pinv.rightCols(3);
 }
 
 void build_roller_system(Axis& axis) {
@@ -126,6 +155,7 @@ void finalize_model(Model& model) {
       }
     }
     build_roller_system(axis);
+    build_drive_split(axis, where);
     if (!axis.rollers.empty()) {
       Vector6 drive_dir = Vector6::Zero();
       (axis.kind == AxisKind::linear ? drive_dir.head<3>() : drive_dir.tail<3>()) = axis.direction;

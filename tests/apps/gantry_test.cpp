@@ -555,7 +555,7 @@ TEST_F(CliTest, EnvelopeJsonHasTheContractKeysAndReproduces) {
     by_name[q["quantity"]] = q;
   }
   // 4 centres x 6 components, 4 drives, 12 rollers x (radial, axial)
-  EXPECT_EQ(j["quantities"].size(), 24u + 4u + 24u);
+  EXPECT_EQ(j["quantities"].size(), 24u + 4u + 2u + 24u);  // the two racks of X each have one
   const std::set<std::string> rotary{"C"};
   // every extreme of these, fed back to gantry loads from its CONF, gives the same value
   for (const char* name : {"centres.X.moment_Nm.z", "rollers.Z.T1.radial_N", "drives.Y.force_N",
@@ -586,7 +586,7 @@ TEST_F(CliTest, EnvelopeTableCsvAndErrors) {
   const Result c = run("envelope --format csv");
   EXPECT_EQ(c.code, 0);
   EXPECT_EQ(c.out.rfind("quantity,unit,max,min,max_bound,min_bound,lift_off,max_at,min_at\n", 0), 0u);
-  EXPECT_EQ(std::count(c.out.begin(), c.out.end(), '\n'), 53);
+  EXPECT_EQ(std::count(c.out.begin(), c.out.end(), '\n'), 55);  // a header, 54 quantities
   write_text(file("slide.toml"), kVerticalSlide);
   const json j = run_json("envelope --format json " + q("slide.toml"));
   ASSERT_EQ(j["quantities"].size(), 7u);

@@ -10,19 +10,23 @@
 namespace gantry {
 namespace {
 
-TEST(Quantities, TheFp4sFiftyTwoInTheirOrder) {
+TEST(Quantities, TheFp4sFiftyFourInTheirOrder) {
   const Model m = load_reference();
   const std::vector<LoadQuantity> q = load_quantities(m);
-  // 4 axes x 6 centre components, 4 drives, 12 rollers with (radial, axial): 24 + 4 + 24
-  ASSERT_EQ(q.size(), 52u);
-  EXPECT_EQ(quantity_count(m), 52u);
+  // 4 axes x 6 centre components, 4 drives, X's two racks, 12 rollers with (radial, axial):
+  // 24 + 4 + 2 + 24
+  ASSERT_EQ(q.size(), 54u);
+  EXPECT_EQ(quantity_count(m), 54u);
   EXPECT_EQ(q[0].name, "centres.X.force_N.x");
   EXPECT_EQ(q[5].name, "centres.X.moment_Nm.z");
   EXPECT_EQ(q[5].unit, "N*m");
   EXPECT_EQ(q[24].name, "drives.X.force_N");
   EXPECT_EQ(q[27].name, "drives.C.torque_Nm");
   EXPECT_EQ(q[27].unit, "N*m");
-  EXPECT_EQ(q[28].kind, QuantityKind::roller_radial);
+  EXPECT_EQ(q[28].name, "drives.X.per_drive_N.1");
+  EXPECT_EQ(q[29].name, "drives.X.per_drive_N.2");
+  EXPECT_EQ(q[29].index, 1);
+  EXPECT_EQ(q[30].kind, QuantityKind::roller_radial);
 }
 
 TEST(Quantities, EachReadsItsOwnPlace) {
@@ -43,6 +47,9 @@ TEST(Quantities, EachReadsItsOwnPlace) {
         break;
       case QuantityKind::drive:
         expected = a.drive;
+        break;
+      case QuantityKind::drive_share:
+        expected = a.per_drive_N[static_cast<size_t>(q.index)];
         break;
       case QuantityKind::roller_radial:
         expected = a.rollers[static_cast<size_t>(q.index)].radial_N;

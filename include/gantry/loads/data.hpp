@@ -22,7 +22,9 @@ struct AxisLoads {
                                     // world axes [N, N*m]
   double drive = 0;                 // force (linear) along +direction [N], or torque (rotary) about
                                     // +direction [N*m], that the drive applies, friction excluded
-  double per_drive = 0;             // drive / count
+  double per_drive = 0;             // the most loaded drive's force (largest |per_drive_N|) [N]
+  std::vector<double> per_drive_N;  // each parallel drive's force along +direction (linear axes;
+                                    // Drive::share), friction excluded [N] (count)
   double friction_N = 0;            // guide friction force magnitude (linear axes) [N]
   Wrench guide_load_W;              // what is left for the guides after the drive, at the centre [N, N*m]
   std::vector<RollerLoad> rollers;  // (axis.rollers.size())

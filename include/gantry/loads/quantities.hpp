@@ -1,7 +1,9 @@
 // The quantities one evaluation reports, in the order every table, envelope, history and batch
 // lists them: per axis the centre's force and moment components, then every axis' drive, then
-// every roller's radial (and axial) load. Their names are the JSON keys' paths
-// ("centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N").
+// each parallel drive's force where a linear axis has more than one, then every roller's radial
+// (and axial) load. Their names are the JSON keys' paths ("centres.X.moment_Nm.z",
+// "drives.Y.force_N", "drives.X.per_drive_N.1" for the first of X's drives,
+// "rollers.Z.T1.radial_N").
 #pragma once
 
 #include <string>
@@ -11,14 +13,14 @@
 
 namespace gantry {
 
-enum class QuantityKind { centre_force, centre_moment, drive, roller_radial, roller_axial };
+enum class QuantityKind { centre_force, centre_moment, drive, drive_share, roller_radial, roller_axial };
 
 struct LoadQuantity {
   std::string name;  // "centres.X.moment_Nm.z", "drives.Y.force_N", "rollers.Z.T1.radial_N", ...
   std::string unit;  // "N" or "N*m"
   QuantityKind kind = QuantityKind::centre_force;
   int axis = 0;
-  int index = 0;  // the component (0, 1, 2 for x, y, z) or the roller
+  int index = 0;  // the component (0, 1, 2 for x, y, z), the drive (0-based) or the roller
 };
 
 // The reported quantities of a model, in the order above.

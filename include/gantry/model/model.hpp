@@ -35,10 +35,24 @@ struct Roller {
   SourcePosition source;
 };
 
+// How parallel drives of a linear axis share its load. `equal`: each takes F / count. `lever`:
+// each also takes its share of the guide moment that the drives can hold as a couple (with a
+// stiff member and position-controlled drives the couple goes to the drives): two racks at
+// +-L/2 take F/2 -+ M/L. The rollers are still checked as if they took that moment themselves,
+// so that each component is sized for the assumption that loads it most.
+enum class DriveShare { equal, lever };
+
 // The drive (rack and pinion, ball screw, gearbox output) of an axis.
 struct Drive {
-  int count = 1;                   // parallel drives sharing the force equally (axis 1: two racks)
-  Vector3 p_OD = Vector3::Zero();  // a point of the drive's line of action relative to O [m]
+  int count = 1;                   // parallel drives (axis 1 of the FP 4: two racks)
+  Vector3 p_OD = Vector3::Zero();  // a point of the drives' resultant line of action relative to O
+                                   // [m]: their points' mean
+  std::vector<Vector3> points;     // one per drive where they differ, relative to O [m]; empty:
+                                   // every drive on the line through p_OD
+  DriveShare share = DriveShare::equal;
+  // derived by finalize_model: drive i's force is drive / count + couple_map.row(i) . M, M the
+  // guide moment (carrier frame) at O; zero rows for `equal` (count x 3)
+  Eigen::Matrix<double, Eigen::Dynamic, 3> couple_map;
 };
 
 // The bodies one link carries, lumped into one rigid body: the same loads at any motion (the

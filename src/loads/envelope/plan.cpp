@@ -74,6 +74,12 @@ Plan make_plan(const Model& model) {
   for (int k = 0; k < n; ++k)
     if (!model.axes[k].rollers.empty()) p.roller_axes.push_back(k);
   p.n_rec = 7 * n + 6 * static_cast<int>(p.roller_axes.size());
+  p.share_first.assign(n, -1);
+  for (int k = 0; k < n; ++k)
+    if (model.axes[k].kind == AxisKind::linear && model.axes[k].drive.count > 1) {
+      p.share_first[k] = p.n_rec;
+      p.n_rec += model.axes[k].drive.count;
+    }
 
   // tensor grid of harmonics h and samples s, in the same order (S of each)
   p.harmonic.assign(1, {});

@@ -49,7 +49,9 @@ struct Plan {
   std::vector<AngleDim> angles;
   std::vector<Case> cases;
   std::vector<int> roller_axes;
-  int n_rec = 0;                           // record length: 6 per axis, 1 per axis, 6 per roller axis
+  int n_rec = 0;                           // record length: 6 per axis, 1 per axis, 6 per roller axis,
+                                           // then one per parallel drive (share_first)
+  std::vector<int> share_first;            // per axis: the record of its first parallel drive, -1
   int nv = 1;                              // 2^box.size()
   int S = 1;                               // angle samples = harmonics, the product of (2K+1)
   std::vector<std::vector<int>> harmonic;  // S x angles: h_r in [-K_r, K_r]

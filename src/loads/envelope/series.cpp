@@ -26,6 +26,10 @@ void record(const Model& model, const Plan& p, const State& s, Data& data, doubl
     for (int c = 0; c < 3; ++c) out[centre_rec(k, c)] = w.force[c], out[centre_rec(k, 3 + c)] = w.moment[c];
     const Vector6 b = split_drive_load(model, data, k);
     out[drive_rec(n, k)] = data.axis[k].drive;
+    // each parallel drive's force: linear in the centre load, so multi-affine as the drive's
+    if (p.share_first[k] >= 0)
+      for (size_t i = 0; i < data.axis[k].per_drive_N.size(); ++i)
+        out[p.share_first[k] + static_cast<int>(i)] = data.axis[k].per_drive_N[i];
     if (ri < static_cast<int>(p.roller_axes.size()) && p.roller_axes[ri] == k) {
       for (int c = 0; c < 6; ++c) out[guide_rec(n, ri, c)] = b[c];
       ++ri;
