@@ -168,17 +168,61 @@ void check_lever(TableReader& t, const std::string& key, const Vector3& p, Spec&
            diag.warnings);
 }
 
+// [axis.drive]: count, at (one point, or one per drive), share
 void read_drive(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag) {
-  if (const toml::table* drive = t.optional_table("drive")) {
-    TableReader d(*drive, t.file(), fmt::format("axis {} drive", io::quoted(axis.name)));
-    if (auto count = d.optional_integer("count")) {
-      if (*count < 1) d.fail("count", fmt::format("{} drives, expected at least 1", *count));
-      axis.drive.count = *count;
+  const toml::table* drive = t.optional_table("drive");
+  if (!drive) return;
+  TableReader d(*drive, t.file(), fmt::format("axis {} drive", io::quoted(axis.name)));
+  const std::optional<int> count = d.optional_integer("count");
+  if (count) {
+    if (*count < 1) d.fail("count", fmt::format("{} drives, expected at least 1", *count));
+    axis.drive.count = *count;
+  }
+  const toml::node* at = d.node("at");
+  const toml::array* list = at ? at->as_array() : nullptr;
+  if (list && !list->empty() && list->get(0)->is_array()) {
+    // one point per drive: [["0 mm", "-900 mm", "0 mm"], ["0 mm", "900 mm", "0 mm"]]
+    for (const toml::node& p : *list) {
+      const toml::array* v = p.as_array();
+      if (!v || v->size() != 3)
+        d.fail_at(p, "at",
+                  fmt::format("got {}, expected one point per drive, each an array of three quantities, "
+                              "each a length",
+                              v ? "an array of another size" : io::type_name(p)));
+      Vector3 point;
+      for (size_t i = 0; i < 3; ++i) point[static_cast<Eigen::Index>(i)] = d.quantity_of(*v->get(i), "at", dim::length);
+      check_lever(d, "at", point, model, diag);
+      axis.drive.points.push_back(point);
     }
+    if (count && *count != static_cast<int>(list->size()))
+      d.fail("at", fmt::format("{} points for {} drives, expected one point per drive", list->size(), *count));
+    axis.drive.count = static_cast<int>(list->size());
+    Vector3 mean = Vector3::Zero();
+    for (const Vector3& p : axis.drive.points) mean += p / static_cast<double>(axis.drive.count);
+    axis.drive.p_OD = mean;
+  } else {
     axis.drive.p_OD = d.optional_vector_quantity("at", dim::length).value_or(Vector3::Zero());
     check_lever(d, "at", axis.drive.p_OD, model, diag);
-    d.finish();
   }
+  // the drives share by lever where their points differ, equally where they stand on one line
+  bool differ = false;
+  for (const Vector3& p : axis.drive.points) differ |= (p - axis.drive.p_OD).norm() > 1e-12;
+  axis.drive.share = differ ? DriveShare::lever : DriveShare::equal;
+  if (const auto share = d.optional_string("share")) {
+    if (*share == "lever")
+      axis.drive.share = DriveShare::lever;
+    else if (*share == "equal")
+      axis.drive.share = DriveShare::equal;
+    else if (*share == "stiffness")
+      d.fail("share",
+             "\"stiffness\" (drives and rollers sharing the yaw by their stiffnesses) is not available "
+             "yet, expected \"lever\" or \"equal\"");
+    else
+      d.fail("share", fmt::format("\"{}\" is not a way to share, expected \"lever\" or \"equal\"", *share));
+    if (axis.drive.share == DriveShare::lever && !differ && axis.drive.count > 1)
+      d.fail("share", "\"lever\" needs the drives' points, expected at = one point per drive");
+  }
+  d.finish();
 }
 
 void read_axis_motion(TableReader& t, Axis& axis, Spec& /*model*/, Diagnostics& diag, bool origin_given_elsewhere) {

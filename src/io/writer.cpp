@@ -162,10 +162,17 @@ std::string general_form_toml(const Model& model) {
       if (r.has_axial) line(fmt::format("axial = {}", dir(r.axial)));
       line(fmt::format("bilateral = {}", r.bilateral));
     }
-    if (a.drive.count != 1 || a.drive.p_OD != Vector3::Zero()) {
+    if (a.drive.count != 1 || a.drive.p_OD != Vector3::Zero() || !a.drive.points.empty()) {
       line("[axis.drive]");
       line(fmt::format("count = {}", a.drive.count));
-      line(fmt::format("at = {}", vec(a.drive.p_OD, "m")));
+      if (a.drive.points.empty()) {
+        line(fmt::format("at = {}", vec(a.drive.p_OD, "m")));
+      } else {
+        std::string points;
+        for (const Vector3& p : a.drive.points) points += (points.empty() ? "" : ", ") + vec(p, "m");
+        line(fmt::format("at = [{}]", points));
+      }
+      line(fmt::format("share = \"{}\"", a.drive.share == DriveShare::lever ? "lever" : "equal"));
     }
     write_component(a, "guide", a.components.guide, line);
     write_component(a, "pinion", a.components.pinion, line);

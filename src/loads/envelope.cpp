@@ -25,17 +25,19 @@ void warn_questionable(const Model& model, Envelope& env) {
       const double scale = std::max(std::abs(q.max.value), std::abs(q.min.value));
       q.reverses = q.max.value > 1e-9 * scale && q.min.value < -1e-9 * scale;
       if (q.reverses)
-        env.warnings.push_back(fmt::format("{}: the drive reverses within the range ({:.1f} to {:.1f} {}): its "
-                                           "backlash is crossed, expected a preloaded drive or a one-sided load",
-                                           q.name, q.min.value, q.max.value, q.unit));
+        env.warnings.push_back(
+            fmt::format("{}: the drive reverses within the range ({:.1f} to {:.1f} {}): its "
+                        "backlash is crossed, expected a preloaded drive or a one-sided load",
+                        q.name, q.min.value, q.max.value, q.unit));
     }
     if (q.lift_off) lifting[q.axis] += (lifting[q.axis].empty() ? "" : ", ") + model.axes[q.axis].rollers[q.index].name;
   }
   for (size_t k = 0; k < lifting.size(); ++k)
     if (!lifting[k].empty())
-      env.warnings.push_back(fmt::format("axis '{}': roller(s) {} lift off in some configurations (minimum load 0), "
-                                         "expected a preloaded guide there",
-                                         model.axes[k].name, lifting[k]));
+      env.warnings.push_back(
+          fmt::format("axis '{}': roller(s) {} lift off in some configurations (minimum load 0), "
+                      "expected a preloaded guide there",
+                      model.axes[k].name, lifting[k]));
 }
 
 }  // namespace
@@ -71,9 +73,10 @@ Envelope compute_envelope(const Model& model, const EnvelopeOptions& options, En
 
   for (QuantityEnvelope& q : env.quantities) {
     if (q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial) continue;
-    const int j = q.kind == QuantityKind::drive         ? drive_rec(n, q.axis)
-                  : q.kind == QuantityKind::drive_share ? p.share_first[q.axis] + q.index
-                                                        : centre_rec(q.axis, q.index + (q.kind == QuantityKind::centre_moment ? 3 : 0));
+    const int j = q.kind == QuantityKind::drive ? drive_rec(n, q.axis)
+                  : q.kind == QuantityKind::drive_share
+                      ? p.share_first[q.axis] + q.index
+                      : centre_rec(q.axis, q.index + (q.kind == QuantityKind::centre_moment ? 3 : 0));
     const double tol = options.tolerance * ser.scale[j] + 1e-12;
     for (const double sign : {1.0, -1.0}) {
       Best best{-kInf, -kInf, 0, 0, {}};

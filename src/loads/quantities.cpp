@@ -57,9 +57,7 @@ const double& quantity_ref(const LoadQuantity& q, const Data& data) {
                       "the quantity's axis is not in data");
   const AxisLoads& a = data.axis[static_cast<size_t>(q.axis)];
   const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
-  const size_t limit = roller                                  ? a.rollers.size()
-                       : q.kind == QuantityKind::drive_share ? a.per_drive_N.size()
-                                                             : 3;
+  const size_t limit = roller ? a.rollers.size() : q.kind == QuantityKind::drive_share ? a.per_drive_N.size() : 3;
   GANTRY_THROW_UNLESS(q.index >= 0 && static_cast<size_t>(q.index) < limit,
                       "the quantity's component, drive or roller is not in data");
   switch (q.kind) {

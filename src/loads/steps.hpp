@@ -366,9 +366,7 @@ struct ScalarSteps : ScalarView {
     out_link_load_[k].force += f;
     out_link_load_[k].moment += m;
   }
-  GANTRY_HOT_INLINE void set_per_drive(int k, int i, double f) {
-    out_axis_[k].per_drive_N[static_cast<size_t>(i)] = f;
-  }
+  GANTRY_HOT_INLINE void set_per_drive(int k, int i, double f) { out_axis_[k].per_drive_N[static_cast<size_t>(i)] = f; }
   GANTRY_HOT_INLINE void set_centre(int k, const Vector3& p_WO, const Vector3& F, const Vector3& M_) {
     AxisLoads& out = out_axis_[k];
     out.p_WO = p_WO;

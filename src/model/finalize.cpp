@@ -1,14 +1,14 @@
 #include "gantry/model/finalize.hpp"
 
-#include "gantry/model/spec.hpp"
-
 #include <fmt/format.h>
 
 #include <Eigen/QR>
-#include <string>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "gantry/model/spec.hpp"
 
 namespace gantry {
 namespace {

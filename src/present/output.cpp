@@ -62,7 +62,9 @@ json loads_json(const Model& model, const State& state, const Data& data, const 
                           {"moment_Nm", arr(out.centre_load_W.moment)}};
     if (axis.kind == AxisKind::linear)
       drives[axis.name] = {{"force_N", out.drive},
-                           {"per_drive_N", out.per_drive},
+                           {"per_drive_N", out.per_drive_N},
+                           {"max_per_drive_N", out.per_drive},
+                           {"share", axis.drive.share == DriveShare::lever ? "lever" : "equal"},
                            {"count", axis.drive.count},
                            {"friction_N", out.friction_N}};
     else
@@ -109,8 +111,12 @@ json paper_json(const Model& model, const State& state, const PaperSetup& setup,
   centre(setup.axis_X, res.O3);
   auto drive = [&](int k, double force, double friction) {
     const int count = model.axes[k].drive.count;
-    drives[model.axes[k].name] = {
-        {"force_N", force}, {"per_drive_N", force / count}, {"count", count}, {"friction_N", friction}};
+    drives[model.axes[k].name] = {{"force_N", force},
+                                  {"per_drive_N", std::vector<double>(static_cast<size_t>(count), force / count)},
+                                  {"max_per_drive_N", force / count},
+                                  {"share", "equal"},
+                                  {"count", count},
+                                  {"friction_N", friction}};
   };
   drive(setup.axis_Z, res.drive_Z, res.friction_Z);
   drive(setup.axis_Y, res.drive_Y, res.friction_Y);
@@ -233,6 +239,12 @@ std::string loads_table(const Model& model, const State& state, const Data& data
     const char* unit = axis.kind == AxisKind::linear ? "N" : "N*m";
     s += fmt::format("{:<6}{:>10.1f} {:<3}{:>8}{:>12.1f} {:<3}{:>15.1f}\n", axis.name, clean(out.drive), unit,
                      axis.drive.count, clean(out.per_drive), unit, out.friction_N);
+    if (axis.drive.share == DriveShare::lever && axis.kind == AxisKind::linear) {
+      std::string each;
+      for (size_t i = 0; i < out.per_drive_N.size(); ++i)
+        each += fmt::format("{}drive {}: {:.1f} N", i ? ", " : "", i + 1, clean(out.per_drive_N[i]));
+      s += fmt::format("      shared by lever (each drive takes its share of the yaw): {}\n", each);
+    }
   }
   for (int k = 0; k < model.n_axes(); ++k) {
     const Axis& axis = model.axes[k];

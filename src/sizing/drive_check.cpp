@@ -54,14 +54,52 @@ Transmission transmission_of(const Axis& axis, const DriveTrainSpec& spec) {
 struct AffineLoad {
   double at_rest = 0, per_accel = 0;  // F0 [N or N*m], m [kg or kg*m^2]
 };
-AffineLoad affine_drive_load(const Model& model, int k, State s) {
+AffineLoad affine_drive_load(const Model& model, int k, State s, const LoadQuantity& q, double scale) {
   Data data(model);
   s.a[k] = 0;
   evaluate_loads(model, s, data);
-  const double f0 = data.axis[k].drive;
+  const double f0 = scale * quantity_value(q, data);
   s.a[k] = 1;
   evaluate_loads(model, s, data);
-  return {f0, data.axis[k].drive - f0};
+  return {f0, scale * quantity_value(q, data) - f0};
+}
+
+// What one drive of axis k carries: the drive quantity over the count where the drives share
+// equally or stand on one line, else each drive's own (per_drive_N); `scale` turns the
+// quantity's value into one drive's load.
+struct DriveColumns {
+  std::vector<int> history, envelope;  // per drive modelled apart (one for an equal share)
+  double scale = 1;
+};
+DriveColumns drive_columns(const Model& model, int k, const Envelope& env, const LoadHistory& history) {
+  const Axis& axis = model.axes[k];
+  DriveColumns c;
+  if (axis.kind == AxisKind::linear && axis.drive.count > 1 && axis.drive.share == DriveShare::lever) {
+    for (int i = 0; i < axis.drive.count; ++i) {
+      c.history.push_back(find_quantity(history.quantities, QuantityKind::drive_share, k, i));
+      c.envelope.push_back(find_quantity(env.quantities, QuantityKind::drive_share, k, i));
+    }
+  } else {
+    c.history.push_back(find_quantity(history.quantities, QuantityKind::drive, k));
+    c.envelope.push_back(find_quantity(env.quantities, QuantityKind::drive, k));
+    c.scale = 1.0 / axis.drive.count;
+  }
+  for (size_t i = 0; i < c.history.size(); ++i)
+    GANTRY_THROW_UNLESS(c.history[i] >= 0 && c.envelope[i] >= 0,
+                        "the envelope and history must be those of this model");
+  return c;
+}
+
+// the drive (of DriveColumns') with the largest envelope extreme, and that extreme
+size_t worst_drive(const Envelope& env, const DriveColumns& c) {
+  size_t worst = 0;
+  double largest = -1;
+  for (size_t i = 0; i < c.envelope.size(); ++i) {
+    const QuantityEnvelope& q = env.quantities[static_cast<size_t>(c.envelope[i])];
+    const double e = std::max(q.max.value, -q.min.value);
+    if (e > largest) largest = e, worst = i;
+  }
+  return worst;
 }
 
 // The largest acceleration a >= 0 such that every acceleration in [0, a] is within the train's
@@ -121,8 +159,8 @@ namespace {
 // is the envelope's: the configurations of the largest and smallest drive load, where the load
 // at a reduced acceleration follows from its affine dependence on the axis' own acceleration
 // (exact on a linear axis; on a rotary one the inertia is that of the envelope's pose).
-void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& spec, const QuantityEnvelope& env_drive,
-                             const LoadHistory& history, ComponentVerdict& motor) {
+void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& spec, const Envelope& envelope,
+                             const DriveColumns& columns, const LoadHistory& history, ComponentVerdict& motor) {
   const Axis& axis = model.axes[k];
   const bool linear = axis.kind == AxisKind::linear;
   const Transmission t = transmission_of(axis, spec);
@@ -139,29 +177,28 @@ void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& sp
   if (!(axis.a_max > 0)) return;
 
   const size_t n = model.axes.size();
-  double friction = 0;  // the cycle's largest guide friction, against the motion
+  double friction = 0;  // one drive's share of the cycle's largest guide friction, against the motion
   if (linear)
     for (size_t i = 0; i < history.t.size(); ++i) friction = std::max(friction, history.friction[i * n + k]);
-  const double count = axis.drive.count;
+  friction /= axis.drive.count;
   const double out_per_load =
       linear ? pinion_pitch_diameter(spec.pinion->module, spec.pinion->teeth, spec.pinion->helix_angle) / 2 : 1.0;
-  const AffineLoad hi = affine_drive_load(model, k, env_drive.max.at);
-  const AffineLoad lo = affine_drive_load(model, k, env_drive.min.at);
+  // the most loaded drive (all alike where they share equally)
+  const QuantityEnvelope& env_drive =
+      envelope.quantities[static_cast<size_t>(columns.envelope[worst_drive(envelope, columns)])];
+  const AffineLoad hi = affine_drive_load(model, k, env_drive.max.at, env_drive, columns.scale);
+  const AffineLoad lo = affine_drive_load(model, k, env_drive.min.at, env_drive, columns.scale);
   const double cap = 1000 * std::max(axis.a_max, axis.d_max);
   // speeding up in + (the largest load, the motor driving) and in - (the smallest load)
   const double up_pos = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count + friction; }, 1, 1,
-      cap);
+      model, k, spec, out_per_load, [&](double a) { return hi.at_rest + hi.per_accel * a + friction; }, 1, 1, cap);
   const double up_neg = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count - friction; }, -1,
-      -1, cap);
+      model, k, spec, out_per_load, [&](double a) { return lo.at_rest - lo.per_accel * a - friction; }, -1, -1, cap);
   // braking from + (the smallest load) and from - (the largest)
   const double down_pos = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (lo.at_rest - lo.per_accel * a) / count + friction; }, 1, -1,
-      cap);
+      model, k, spec, out_per_load, [&](double a) { return lo.at_rest - lo.per_accel * a + friction; }, 1, -1, cap);
   const double down_neg = reachable_acceleration(
-      model, k, spec, out_per_load, [&](double a) { return (hi.at_rest + hi.per_accel * a) / count - friction; }, -1, 1,
-      cap);
+      model, k, spec, out_per_load, [&](double a) { return hi.at_rest + hi.per_accel * a - friction; }, -1, 1, cap);
   const auto reach = [&](const char* name, double pos, double neg, double limit, const char* what) {
     const double a = std::min(pos, neg);
     ComponentCheck c = lower(name, a, limit, accel_unit);
@@ -192,10 +229,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   const size_t n = model.axes.size(), ns = history.t.size(), nq = history.quantities.size();
   GANTRY_THROW_UNLESS(ns >= 2 && history.v.size() == ns * n && history.friction.size() == ns * n,
                       "the history must be that of this model's cycle");
-  const int jd = find_quantity(history.quantities, QuantityKind::drive, k);
-  const int je = find_quantity(envelope.quantities, QuantityKind::drive, k);
-  GANTRY_THROW_UNLESS(jd >= 0 && je >= 0, "the envelope and history must be those of this model");
-  const QuantityEnvelope* env_drive = &envelope.quantities[static_cast<size_t>(je)];
+  const DriveColumns columns = drive_columns(model, k, envelope, history);
 
   const double d =
       linear ? pinion_pitch_diameter(spec.pinion->module, spec.pinion->teeth, spec.pinion->helix_angle) : 0;
@@ -204,27 +238,34 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   const double count = axis.drive.count;
   const double out_per_load = linear ? d / 2 : 1.0;  // gearbox output torque per unit axis load
 
-  // the motor's torque and speed at every sample; the feed load adds the friction against the motion
-  std::vector<double> torque(ns);
-  double peak_T = 0, peak_load = 0, peak_speed = 0, hold_load = 0;
+  // each drive's motor torque at every sample (one series where the drives share equally); the
+  // feed load adds its share of the guide friction against the motion. Each check takes the
+  // drive it loads most.
+  const size_t nd = columns.history.size();
+  std::vector<std::vector<double>> torque(nd, std::vector<double>(ns));
+  double peak_T = 0, peak_load = 0, peak_speed = 0, hold_load = 0, rms_T = 0;
   size_t i_T = 0, i_load = 0;
   for (size_t i = 0; i < ns; ++i) {
     const double v = history.v[i * n + k], a = history.a[i * n + k];
-    const double friction = linear ? (v > 0 ? 1 : v < 0 ? -1 : 0) * history.friction[i * n + k] : 0.0;
-    const double load = (history.values[i * nq + jd] + friction) / count;
-    torque[i] = drive_demand(model, k, spec, load, v, a).motor_torque;
-    if (std::abs(torque[i]) > peak_T) peak_T = std::abs(torque[i]), i_T = i;
-    if (std::abs(load) > peak_load) peak_load = std::abs(load), i_load = i;
+    const double friction = linear ? (v > 0 ? 1 : v < 0 ? -1 : 0) * history.friction[i * n + k] / count : 0.0;
     peak_speed = std::max(peak_speed, std::abs(motor_speed(v, t)));
-    if (v == 0 && a == 0) hold_load = std::max(hold_load, std::abs(load));
+    for (size_t dr = 0; dr < nd; ++dr) {
+      const double load = history.values[i * nq + static_cast<size_t>(columns.history[dr])] * columns.scale + friction;
+      torque[dr][i] = drive_demand(model, k, spec, load, v, a).motor_torque;
+      if (std::abs(torque[dr][i]) > peak_T) peak_T = std::abs(torque[dr][i]), i_T = i;
+      if (std::abs(load) > peak_load) peak_load = std::abs(load), i_load = i;
+      if (v == 0 && a == 0) hold_load = std::max(hold_load, std::abs(load));
+    }
   }
-  const double rms_T = summarize(history.t, torque.data()).rms;
+  for (size_t dr = 0; dr < nd; ++dr) rms_T = std::max(rms_T, summarize(history.t, torque[dr].data()).rms);
   // the envelope's extreme drive load (friction excluded) may exceed the cycle's
-  const double env_load = std::max(env_drive->max.value, -env_drive->min.value) / count;
+  const QuantityEnvelope& env_drive =
+      envelope.quantities[static_cast<size_t>(columns.envelope[worst_drive(envelope, columns)])];
+  const double env_load = std::max(env_drive.max.value, -env_drive.min.value) * columns.scale;
   const bool env_governs = env_load > peak_load;
   const std::optional<State> load_case =
       env_governs
-          ? std::optional<State>(env_drive->max.value >= -env_drive->min.value ? env_drive->max.at : env_drive->min.at)
+          ? std::optional<State>(env_drive.max.value >= -env_drive.min.value ? env_drive.max.at : env_drive.min.at)
           : std::optional<State>(state_at(history, n, i_load));
   const double design_load = std::max(peak_load, env_load);
 
@@ -279,7 +320,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     if (spec.motor.holding_torque <= 0) hold.note = "a vertical axis needs a motor with a holding brake";
     motor.checks.push_back(hold);
   }
-  add_reachability_checks(model, k, spec, *env_drive, history, motor);
+  add_reachability_checks(model, k, spec, envelope, columns, history, motor);
   out.push_back(motor);
 
   if (spec.encoder_counts > 0) {

@@ -241,7 +241,9 @@ std::vector<std::string> drive_limit_warnings(const Model& model, const CatalogS
   for (int k = 0; k < model.n_axes(); ++k) {
     const std::optional<DriveTrainSpec> spec = named_drive_train(model, k, catalogs);
     if (!spec) continue;
-    const double load = feed_load(model.axes[k], data.axis[k].drive, data.axis[k].friction_N, state.v[k]);
+    // the most loaded drive: all alike where they share equally
+    const Axis& axis = model.axes[k];
+    const double load = feed_load(axis, data.axis[k].per_drive * axis.drive.count, data.axis[k].friction_N, state.v[k]);
     const std::string w =
         excess(model, k, *spec, drive_demand(model, k, *spec, load, state.v[k], state.a[k]), state.a[k], "");
     if (!w.empty()) out.push_back(w);
@@ -257,12 +259,23 @@ std::vector<std::string> drive_limit_warnings(const Model& model, const CatalogS
     const std::optional<DriveTrainSpec> spec = named_drive_train(model, k, catalogs);
     if (!spec) continue;
     const Axis& axis = model.axes[k];
-    const int jd = find_quantity(history.quantities, QuantityKind::drive, k);
-    if (jd < 0) continue;
-    const auto j = static_cast<size_t>(jd);
+    // each drive's own column where they share by lever, else the axis' drive over the count
+    std::vector<int> columns;
+    const bool apart = axis.drive.share == DriveShare::lever && axis.kind == AxisKind::linear && axis.drive.count > 1;
+    if (apart)
+      for (int d = 0; d < axis.drive.count; ++d)
+        columns.push_back(find_quantity(history.quantities, QuantityKind::drive_share, k, d));
+    else
+      columns.push_back(find_quantity(history.quantities, QuantityKind::drive, k));
+    if (std::find(columns.begin(), columns.end(), -1) != columns.end()) continue;
     for (size_t i = 0; i < history.t.size(); ++i) {
       const double v = history.v[i * n + k], a = history.a[i * n + k];
-      const double load = feed_load(axis, history.values[i * nq + j], history.friction[i * n + k], v);
+      double largest = 0;
+      for (const int c : columns) {
+        const double f = history.values[i * nq + static_cast<size_t>(c)] * (apart ? axis.drive.count : 1);
+        if (std::abs(f) > std::abs(largest)) largest = f;
+      }
+      const double load = feed_load(axis, largest, history.friction[i * n + k], v);
       const std::string w = excess(model, k, *spec, drive_demand(model, k, *spec, load, v, a), a,
                                    fmt::format(" at t = {:.3f} s", history.t[i]));
       if (!w.empty()) {

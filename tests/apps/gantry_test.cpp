@@ -167,7 +167,8 @@ TEST_F(CliTest, JsonHasTheDocumentedKeys) {
       EXPECT_FALSE(d.contains("force_N"));
     } else {
       EXPECT_TRUE(d.at("force_N").is_number());
-      EXPECT_TRUE(d.at("per_drive_N").is_number());
+      EXPECT_TRUE(d.at("per_drive_N").is_array());
+      EXPECT_TRUE(d.at("max_per_drive_N").is_number());
       EXPECT_TRUE(d.at("friction_N").is_number());
       EXPECT_FALSE(d.contains("torque_Nm"));
     }
@@ -198,7 +199,10 @@ TEST_F(CliTest, JsonValuesOfTheReference) {
   EXPECT_NEAR(f[1].get<double>(), -385 * 4.0, 1e-9);
   EXPECT_NEAR(f[2].get<double>(), -985 * 9.81 - 235 * 2.5, 1e-9);
   EXPECT_NEAR(j["drives"]["X"]["force_N"].get<double>(), 3940, 1e-9);
-  EXPECT_NEAR(j["drives"]["X"]["per_drive_N"].get<double>(), 1970, 1e-9);
+  ASSERT_EQ(j["drives"]["X"]["per_drive_N"].size(), 2u);  // the FP 4's two racks on one line: equal shares
+  EXPECT_NEAR(j["drives"]["X"]["per_drive_N"][0].get<double>(), 1970, 1e-9);
+  EXPECT_NEAR(j["drives"]["X"]["per_drive_N"][1].get<double>(), 1970, 1e-9);
+  EXPECT_NEAR(j["drives"]["X"]["max_per_drive_N"].get<double>(), 1970, 1e-9);
   EXPECT_EQ(j["drives"]["X"]["count"], 2);
   // the rollers, with lift_off only on the flagged ones
   std::vector<std::string> names;
@@ -231,7 +235,7 @@ TEST_F(CliTest, BodyAtRestOnAVerticalAxis) {
   expect_vec(j["centres"]["Z"]["force_N"], 0, 0, -98.1, "centre force");
   expect_vec(j["centres"]["Z"]["moment_Nm"], 0, 0, 0, "centre moment");
   EXPECT_NEAR(j["drives"]["Z"]["force_N"].get<double>(), 98.1, 1e-9);
-  EXPECT_NEAR(j["drives"]["Z"]["per_drive_N"].get<double>(), 98.1, 1e-9);
+  EXPECT_NEAR(j["drives"]["Z"]["per_drive_N"][0].get<double>(), 98.1, 1e-9);
   EXPECT_DOUBLE_EQ(j["drives"]["Z"]["friction_N"].get<double>(), 0.0);
   EXPECT_TRUE(j["rollers"]["Z"].is_array());
   EXPECT_TRUE(j["rollers"]["Z"].empty());

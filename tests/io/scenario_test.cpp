@@ -539,6 +539,27 @@ mass = "10 kg"
 com = ["10 mm", "0 mm", "-20 mm"]
 )";
 
+TEST(GeneralForm, DrivePointsAndShareReadAndWriteBack) {
+  std::string text = kMinimal;
+  text += R"(
+[axis.drive]
+at = [["0 mm", "-900 mm", "0 mm"], ["0 mm", "900 mm", "0 mm"]]
+)";
+  const Model m = compile_scenario(text, "racks.toml");
+  ASSERT_EQ(m.axes[0].drive.count, 2);
+  EXPECT_EQ(m.axes[0].drive.share, DriveShare::lever);  // the default where the points differ
+  EXPECT_NEAR((m.axes[0].drive.points[1] - Vector3(0, 0.9, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR(m.axes[0].drive.p_OD.norm(), 0, 1e-15);
+  const Model back = compile_scenario(general_form_toml(m), "back.toml");
+  EXPECT_EQ(back.axes[0].drive.share, DriveShare::lever);
+  ASSERT_EQ(back.axes[0].drive.points.size(), 2u);
+  EXPECT_EQ(back.axes[0].drive.points[0], m.axes[0].drive.points[0]);
+  EXPECT_EQ(back.axes[0].drive.couple_map, m.axes[0].drive.couple_map);
+  // one point for every drive (today's form) shares equally
+  const Model one = compile_scenario(kMinimal, "one.toml");
+  EXPECT_EQ(one.axes[0].drive.share, DriveShare::equal);
+}
+
 TEST(GeneralForm, MinimalScenario) {
   Diagnostics diag;
   const Model m = compile_scenario(kMinimal, "minimal.toml", diag);

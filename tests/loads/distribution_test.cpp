@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gantry/loads/evaluate.hpp"
+#include "gantry/model/finalize.hpp"
 #include "support/models.hpp"
 
 namespace gantry {
@@ -95,6 +96,87 @@ TEST_F(ReferenceModel, SymmetricLayoutSharesACentredLoadEqually) {
   const AxisLoads& x = d.axis[0];
   ASSERT_NEAR(x.centre_load_W.moment.head<2>().norm(), 0, 1e-9);
   for (const RollerLoad& r : x.rollers) EXPECT_NEAR(r.radial_N, -x.centre_load_W.force.z() / 4, 1e-9);
+}
+
+// Two racks 1.8 m apart across a horizontal axis X carrying 100 kg at y = 0.5 m: at 2 m/s^2 the
+// drives push 200 N, and a beam on two supports puts F (0.9 + 0.5) / 1.8 = 155.6 N on the near
+// rack and 44.4 N on the far one (the lever rule), that is F/2 +- M_z / L with M_z = 100 N*m.
+Model two_racks(DriveShare share) {
+  Model m;
+  Axis x;
+  x.name = "X";
+  x.direction = Vector3::UnitX();
+  x.range_min = 0, x.range_max = 2, x.v_max = 1, x.a_max = 2, x.d_max = 2;
+  x.drive.count = 2;
+  x.drive.points = {Vector3(0, -0.9, 0), Vector3(0, 0.9, 0)};
+  x.drive.share = share;
+  for (const double px : {-0.3, 0.3})
+    for (const double py : {-0.9, 0.9}) {
+      Roller r;
+      r.name = "R" + std::to_string(x.rollers.size());
+      r.p_OR = {px, py, 0};
+      r.radial = Vector3::UnitZ();
+      r.has_axial = true;
+      r.axial = Vector3::UnitY();
+      r.bilateral = true;
+      x.rollers.push_back(r);
+    }
+  m.axes.push_back(x);
+  Body b;
+  b.name = "carriage";
+  b.mass = 100;
+  b.com = {0, 0.5, 0};
+  m.bodies.push_back(b);
+  finalize_model(m);
+  return m;
+}
+
+TEST(Distribution, TwoRacksShareByTheLeverRule) {
+  const Model m = two_racks(DriveShare::lever);
+  Data d(m);
+  State s = State::rest(m);
+  s.a[0] = 2;
+  evaluate_loads(m, s, d);
+  const AxisLoads& x = d.axis[0];
+  EXPECT_NEAR(x.drive, 200, 1e-9);
+  ASSERT_EQ(x.per_drive_N.size(), 2u);
+  EXPECT_NEAR(x.per_drive_N[0], 200 * 0.4 / 1.8, 1e-9);  // the rack at y = -0.9
+  EXPECT_NEAR(x.per_drive_N[1], 200 * 1.4 / 1.8, 1e-9);  // the one near the load
+  EXPECT_NEAR(x.per_drive, x.per_drive_N[1], 0);
+  // the same with the equal share; the rollers are checked as if they took the yaw either way
+  const Model eq = two_racks(DriveShare::equal);
+  Data de(eq);
+  evaluate_loads(eq, s, de);
+  EXPECT_NEAR(de.axis[0].per_drive_N[0], 100, 1e-9);
+  EXPECT_NEAR(de.axis[0].per_drive_N[1], 100, 1e-9);
+  for (size_t i = 0; i < x.rollers.size(); ++i) EXPECT_EQ(x.rollers[i].radial_N, de.axis[0].rollers[i].radial_N);
+}
+
+// The FP 4's two racks at its rails (y = -2 m and +2 m from O3, L = 4 m) with the Y carriage at
+// either end of its stroke: each rack takes F/2 -+ M_z / L of the guide load's yaw M_z, the two
+// sum to the axial force and their moment about O3 cancels that yaw.
+TEST(Distribution, Fp4RacksShareTheYawByLeverWithYAtBothEnds) {
+  Model m = load_reference();
+  Axis& x = m.axes[0];
+  x.drive.points = {Vector3(0, -2, 0), Vector3(0, 2, 0)};
+  x.drive.share = DriveShare::lever;
+  finalize_model(m);
+  Data d(m);
+  for (const double y : {m.axes[1].range_min, m.axes[1].range_max}) {
+    State s = State::rest(m);
+    for (int k = 0; k < m.n_axes(); ++k) s.a[k] = m.axes[k].a_max;
+    s.q[1] = y;
+    evaluate_loads(m, s, d);
+    const AxisLoads& out = d.axis[0];
+    const double F = out.drive, Mz = out.guide_load_W.moment.z();
+    EXPECT_GT(std::abs(Mz), 100) << "Y at " << y << " yaws the beam";
+    EXPECT_NEAR(out.per_drive_N[0], F / 2 - Mz / 4, 1e-9 * std::abs(F)) << y;
+    EXPECT_NEAR(out.per_drive_N[1], F / 2 + Mz / 4, 1e-9 * std::abs(F)) << y;
+    EXPECT_NEAR(out.per_drive_N[0] + out.per_drive_N[1], F, 1e-9 * std::abs(F));
+    // their moment about z at O3: sum of y_i x (f_i along X), which cancels the yaw
+    const double couple = -(-2) * out.per_drive_N[0] - 2 * out.per_drive_N[1];
+    EXPECT_NEAR(couple, -Mz, 1e-9 * std::abs(Mz));
+  }
 }
 
 }  // namespace

@@ -66,6 +66,37 @@ TEST(Envelope, Fp4MatchesTheSweepAndIsExact) {
   }
 }
 
+// Each parallel drive's force is linear in the centre load, so its extremes lie on vertices as
+// the drive's do: with the FP 4's racks at its rails and shared by lever, the exact envelope of
+// drives.X.per_drive_N.1 and .2 equals the sweep's.
+TEST(Envelope, LeverSharedRacksMatchTheSweep) {
+  Model model = load_reference();
+  model.axes[0].drive.points = {Vector3(0, -2, 0), Vector3(0, 2, 0)};
+  model.axes[0].drive.share = DriveShare::lever;
+  finalize_model(model);
+  const Envelope exact = compute_envelope(model);
+  SweepOptions so;
+  so.positions = 3;
+  so.angles = 8;
+  const Envelope sweep = sweep_envelope(model, so);
+  int checked = 0;
+  for (size_t i = 0; i < exact.quantities.size(); ++i) {
+    const QuantityEnvelope& q = exact.quantities[i];
+    if (q.kind != QuantityKind::drive_share) continue;
+    ++checked;
+    EXPECT_NEAR(q.max.value, sweep.quantities[i].max.value, 1e-9 * scale_of(q)) << q.name;
+    EXPECT_NEAR(q.min.value, sweep.quantities[i].min.value, 1e-9 * scale_of(q)) << q.name;
+  }
+  EXPECT_EQ(checked, 2);
+  // the near rack's peak exceeds the equal share's F/2
+  const QuantityEnvelope* total = nullptr;
+  for (const QuantityEnvelope& q : exact.quantities)
+    if (q.name == "drives.X.force_N") total = &q;
+  ASSERT_NE(total, nullptr);
+  for (const QuantityEnvelope& q : exact.quantities)
+    if (q.kind == QuantityKind::drive_share) EXPECT_GT(q.max.value, 1.2 * total->max.value / 2) << q.name;
+}
+
 const QuantityEnvelope& find(const Envelope& e, const std::string& name) {
   for (const QuantityEnvelope& q : e.quantities)
     if (q.name == name) return q;

@@ -115,7 +115,6 @@ inline double series_value(const Series& ser, int cs, int v, int j, const std::v
   return f;
 }
 
-
 // affine_search.cpp
 struct Best {
   double value;
