@@ -74,6 +74,8 @@ struct Envelope {
   long boxes = 0;                     // branch-and-bound boxes examined
 };
 
+using EnvelopeResult = Envelope;  // the envelope as a result type
+
 // The buffers of compute_envelope (a few hundred kB for the FP 4), kept between calls so that
 // repeated searches (a design loop, a benchmark) do not allocate them again. One per thread.
 class EnvelopeWorkspace {

@@ -31,6 +31,9 @@ struct RobotSizing {
   std::vector<AxisSizing> axes;
 };
 
+// the sizing as a result type, under the name the presentations use
+using SizingResult = RobotSizing;
+
 struct SizingOptions {
   int top = 5;  // candidates listed per axis (all when <= 0)
 };
