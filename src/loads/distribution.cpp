@@ -20,11 +20,15 @@ GANTRY_HOT_INLINE Vector6 split_drive_load_unchecked(const Model& model, Data& d
   AxisLoads& out = data.axis[k];
   Vector3 guide_F, M;
   unchecked::drive_share_step(model, unchecked::ScalarView(data), k, out.drive, guide_F, M);
-  unchecked::ScalarSteps w(nullptr, data);
-  unchecked::per_drive_step(model, w, k, out.drive, M);
+  // (written straight into per_drive_N: no workspace to set up per axis)
+  struct {
+    double* f;
+    void set_per_drive(int, int i, double v) { f[i] = v; }
+  } drives{out.per_drive_N.data()};
+  unchecked::per_drive_step(model, drives, k, out.drive, M);
   out.per_drive = out.per_drive_N.front();
-  for (const double f : out.per_drive_N)
-    if (std::abs(f) > std::abs(out.per_drive)) out.per_drive = f;
+  for (size_t i = 1; i < out.per_drive_N.size(); ++i)
+    if (std::abs(out.per_drive_N[i]) > std::abs(out.per_drive)) out.per_drive = out.per_drive_N[i];
   const int link = axis.carrier_link(k);
   if (link >= 0 && model.axes[link].frame_turns) {
     const Matrix3& R = data.link_pose_W[link].R;

@@ -278,16 +278,19 @@ GANTRY_HOT_INLINE void drive_share_step(const Model& model, const W& w, int k, t
 // Each parallel drive's force (Drive::couple_map): the equal share of the drive force and its
 // share of the guide moment M (carrier frame) that the drives hold as a couple. A rotary axis'
 // drives share its torque equally.
-template <class W>
-GANTRY_HOT_INLINE void per_drive_step(const Model& model, W& w, int k, const typename W::S& drive,
-                                      const typename W::V& guide_M) {
-  using S = typename W::S;
+template <class W, class S, class V>
+GANTRY_HOT_INLINE void per_drive_step(const Model& model, W& w, int k, const S& drive, const V& guide_M) {
   const Drive& d = model.axes[k].drive;
-  const S equal = drive * (1.0 / d.count);
-  for (int i = 0; i < d.count; ++i) {
-    const Vector3 row = d.couple_map.row(i).transpose();
-    w.set_per_drive(k, i, equal + dot(guide_M, row));
+  if (d.count == 1) {  // most axes: one drive, no division
+    w.set_per_drive(k, 0, drive);
+    return;
   }
+  const S equal = drive * (1.0 / d.count);
+  if (d.couple_map.empty()) {
+    for (int i = 0; i < d.count; ++i) w.set_per_drive(k, i, equal);
+    return;
+  }
+  for (int i = 0; i < d.count; ++i) w.set_per_drive(k, i, equal + dot(guide_M, d.couple_map[static_cast<size_t>(i)]));
 }
 
 // ---- Data as a workspace of the scalar family ----

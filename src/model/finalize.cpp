@@ -56,7 +56,7 @@ std::string uncarried_components(const RollerSystem& s, const Vector6& drive_dir
 void build_drive_split(Axis& axis, const std::string& where) {
   Drive& d = axis.drive;
   const auto n = static_cast<Eigen::Index>(d.count);
-  d.couple_map = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(n, 3);
+  d.couple_map.clear();
   if (d.points.empty()) return;
   GANTRY_THROW_UNLESS(d.points.size() == static_cast<size_t>(d.count),
                       fmt::format("{}: {} drive points for {} drives", where, d.points.size(), d.count));
@@ -73,7 +73,7 @@ void build_drive_split(Axis& axis, const std::string& where) {
     A.block<3, 1>(1, i) = (d.points[static_cast<size_t>(i)] - mean).cross(axis.direction);
   }
   const Eigen::MatrixXd pinv = A.completeOrthogonalDecomposition().pseudoInverse();  // n x 4
-  d.couple_map = -pinv.rightCols(3);
+  for (Eigen::Index i = 0; i < n; ++i) d.couple_map.push_back(-pinv.block<1, 3>(i, 1).transpose());
 }
 
 void build_roller_system(Axis& axis) {

@@ -554,7 +554,8 @@ at = [["0 mm", "-900 mm", "0 mm"], ["0 mm", "900 mm", "0 mm"]]
   EXPECT_EQ(back.axes[0].drive.share, DriveShare::lever);
   ASSERT_EQ(back.axes[0].drive.points.size(), 2u);
   EXPECT_EQ(back.axes[0].drive.points[0], m.axes[0].drive.points[0]);
-  EXPECT_EQ(back.axes[0].drive.couple_map, m.axes[0].drive.couple_map);
+  ASSERT_EQ(back.axes[0].drive.couple_map.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) EXPECT_EQ(back.axes[0].drive.couple_map[i], m.axes[0].drive.couple_map[i]);
   // one point for every drive (today's form) shares equally
   const Model one = compile_scenario(kMinimal, "one.toml");
   EXPECT_EQ(one.axes[0].drive.share, DriveShare::equal);

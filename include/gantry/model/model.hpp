@@ -50,9 +50,9 @@ struct Drive {
   std::vector<Vector3> points;     // one per drive where they differ, relative to O [m]; empty:
                                    // every drive on the line through p_OD
   DriveShare share = DriveShare::equal;
-  // derived by finalize_model: drive i's force is drive / count + couple_map.row(i) . M, M the
-  // guide moment (carrier frame) at O; zero rows for `equal` (count x 3)
-  Eigen::Matrix<double, Eigen::Dynamic, 3> couple_map;
+  // derived by finalize_model: drive i's force is drive / count + couple_map[i] . M, M the guide
+  // moment (carrier frame) at O; empty for `equal` (and for a rotary axis)
+  std::vector<Vector3> couple_map;
 };
 
 // The bodies one link carries, lumped into one rigid body: the same loads at any motion (the
