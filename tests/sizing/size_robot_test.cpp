@@ -135,6 +135,29 @@ TEST(SizeRobot, TheTrainMustReachTheAxisLimitsNotOnlyTheCycle) {
   EXPECT_EQ(b.governing, "motor.a_max_reachable");  // 5 of 6 m/s^2, -16.7 %, against -16.2 % for the speed
 }
 
+// The slide on two racks 1.8 m apart with its 100 kg at y = 0.5 m, each rack with the named
+// train: by the lever rule the near rack pushes 400 N * 1.4 / 1.8 = 311.1 N at 4 m/s^2, not the
+// equal share's 200 N, and its pinion, gearbox and motor are checked on that.
+TEST(SizeRobot, TheNearRackIsSizedOnItsLeverShare) {
+  std::string text = std::string(testing::kSlideAxis) + kNamedTrain +
+                     "[axis.drive]\nat = [[\"0 mm\", \"-900 mm\", \"0 mm\"], [\"0 mm\", \"900 mm\", \"0 mm\"]]\n" +
+                     testing::kSlideBodyAndCycle;
+  const std::string com = "com = [\"0 mm\", \"0 mm\", \"0 mm\"]";
+  text.replace(text.find(com), com.size(), "com = [\"0 mm\", \"500 mm\", \"0 mm\"]");
+  const testing::SizingCase c(text);
+  const AxisSizing a = size(c, shipped_catalogs()).axes[0];
+  EXPECT_NEAR(check(a, "pinion", "tangential_force_N").value, 400 * 1.4 / 1.8, 1e-9);
+  EXPECT_NEAR(check(a, "gearbox", "peak_torque_Nm").value, 400 * 1.4 / 1.8 * 0.025, 1e-9);
+  // the motor: 311.1 N * 5 mm (d / 2 / i) + the rotor's 0.4 N*m
+  EXPECT_NEAR(check(a, "motor", "peak_torque_Nm").value, 400 * 1.4 / 1.8 * 0.005 + 0.4, 1e-9);
+  // with the equal share (one point for both) each rack takes 200 N
+  std::string equal = text;
+  const std::string at = "at = [[\"0 mm\", \"-900 mm\", \"0 mm\"], [\"0 mm\", \"900 mm\", \"0 mm\"]]";
+  equal.replace(equal.find(at), at.size(), "count = 2");
+  const AxisSizing e = size(testing::SizingCase(equal), shipped_catalogs()).axes[0];
+  EXPECT_NEAR(check(e, "pinion", "tangential_force_N").value, 200, 1e-9);
+}
+
 // drive_search_test's catalogs, whose answer by hand is M-mid / G5 / R-ok
 CatalogSet hand_catalogs() {
   CatalogSet set;
