@@ -178,9 +178,9 @@ TEST(Report, EveryChartShowsItsUnitUnclippedInChromium) {
   html.insert(html.rfind("</body>"), kChartProbe);
   const fs::path page = dir / "probe.html", dom = dir / "dom.html";
   std::ofstream(page) << html;
-  const std::string cmd = "timeout 120 chromium --headless --no-sandbox --disable-gpu --user-data-dir=" +
-                          (dir / "profile").string() + " --window-size=1200,1600 --dump-dom file://" +
-                          page.string() + " >" + dom.string() + " 2>/dev/null";
+  const std::string cmd =
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --user-data-dir=" + (dir / "profile").string() +
+      " --window-size=1200,1600 --dump-dom file://" + page.string() + " >" + dom.string() + " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string text = read(dom);
   const std::smatch m = [&] {

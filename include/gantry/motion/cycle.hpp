@@ -51,15 +51,15 @@ QuantityStats summarize(const std::vector<double>& t, const double* f, long stri
 // The time history: samples every 1/rate from 0 and at the end, each with its state and every
 // quantity of envelope_quantities(model).
 struct LoadHistory {
-  std::vector<LoadQuantity> quantities;          // names and units, in load_quantities' order
-  std::vector<double> t;                     // [s]
-  std::vector<double> q, v, a;               // [sample * n_axes + axis]
-  std::vector<char> payload;                 // per sample
-  std::vector<double> friction;              // guide friction magnitude [sample * n_axes + axis] [N]
-  std::vector<double> values;                // [sample * quantities.size() + quantity]
-  std::vector<std::string> warnings;         // rollers that tip, once per axis
-  std::vector<long> tip_sample;              // per axis: the first sample at which its rollers cannot
-                                             // hold the load (the member tips), -1: none
+  std::vector<LoadQuantity> quantities;  // names and units, in load_quantities' order
+  std::vector<double> t;                 // [s]
+  std::vector<double> q, v, a;           // [sample * n_axes + axis]
+  std::vector<char> payload;             // per sample
+  std::vector<double> friction;          // guide friction magnitude [sample * n_axes + axis] [N]
+  std::vector<double> values;            // [sample * quantities.size() + quantity]
+  std::vector<std::string> warnings;     // rollers that tip, once per axis
+  std::vector<long> tip_sample;          // per axis: the first sample at which its rollers cannot
+                                         // hold the load (the member tips), -1: none
 };
 // Throws PreconditionError for a rate that is not positive and finite, or a plan of another model.
 LoadHistory compute_load_history(const Model& model, const CyclePlan& plan, double rate_Hz);

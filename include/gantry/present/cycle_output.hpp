@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "gantry/present/output.hpp"
 #include "gantry/motion/cycle.hpp"
+#include "gantry/present/output.hpp"
 
 namespace gantry {
 

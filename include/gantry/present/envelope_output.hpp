@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "gantry/present/output.hpp"
 #include "gantry/loads/envelope.hpp"
+#include "gantry/present/output.hpp"
 
 namespace gantry {
 
