@@ -71,19 +71,21 @@ GANTRY_HOT_INLINE void distribute_guide_load_unchecked(const Model& model, Data&
     // (a cam follower lifts off where its radial load is below a billionth of the load's size,
     // sqrt(2) |(F, M / L)|, which bounds |F| + |M| / L and costs no more square roots)
     const double scale = 1e-9 * (std::numbers::sqrt2 * sl.norm()) + 1e-9;
+    // under no guide load at all nothing lifts off: every roller simply carries nothing
+    const bool loaded = sl.norm_sq > 0;
     RollerLoad* rl = out.rollers.data();
     const char* unilateral = sys.unilateral.data();
     if (sys.every_roller_axial) {
       // (radial, axial) pairs, as most layouts have them: no test per roller
       for (size_t i = 0; i < n_rollers; ++i, x += 2) {
         rl[i].radial_N = x[0], rl[i].axial_N = x[1];
-        rl[i].lift_off = unilateral[2 * i] && x[0] <= scale;
+        rl[i].lift_off = loaded && unilateral[2 * i] && x[0] <= scale;
         radial_sum += std::abs(x[0]);
       }
     } else {
       for (size_t i = 0; i < n_rollers; ++i) {
         RollerLoad& r = rl[i];
-        r.lift_off = *unilateral && *x <= scale;
+        r.lift_off = loaded && *unilateral && *x <= scale;
         r.radial_N = *x++, ++unilateral;
         const bool axial = axis.rollers[i].has_axial;
         r.axial_N = axial ? *x : 0.0;

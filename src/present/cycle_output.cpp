@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace gantry {
@@ -91,20 +92,44 @@ std::string format_history(const Model& model, const CyclePlan& plan, const Load
   return out;
 }
 
+namespace {
+
+// (sum |f|^p ds / sum ds)^(1/p) over the samples, ds the travel of axis k between them: the
+// guides' equivalent load as their life formulas take it (distance-weighted), NaN without travel
+double travel_mean(const LoadHistory& h, size_t n, size_t k, long j, long nq, double p) {
+  double weighted = 0, travel = 0;
+  for (size_t i = 0; i + 1 < h.t.size(); ++i) {
+    const double ds = std::abs(h.q[(i + 1) * n + k] - h.q[i * n + k]);
+    const double a = std::abs(h.values[i * static_cast<size_t>(nq) + static_cast<size_t>(j)]);
+    const double b = std::abs(h.values[(i + 1) * static_cast<size_t>(nq) + static_cast<size_t>(j)]);
+    weighted += 0.5 * (std::pow(a, p) + std::pow(b, p)) * ds;
+    travel += ds;
+  }
+  return travel > 0 ? std::pow(weighted / travel, 1 / p) : std::nan("");
+}
+
+}  // namespace
+
 std::string format_cycle_summary(const Model& model, const CyclePlan& plan, const LoadHistory& h) {
   std::string s = fmt::format("{}: cycle of {} moves, cycle time {:.4f} s, {} samples\n\n", model.name,
                               plan.steps.size(), plan.duration, h.t.size());
-  s += fmt::format("{:<30}{:>5}{:>12}{:>9}{:>12}{:>12}{:>12}{:>12}\n", "quantity", "unit", "peak", "at [s]", "RMS",
-                   "cubic mean", "min", "max");
+  s += fmt::format("{:<30}{:>5}{:>12}{:>9}{:>12}{:>12}{:>12}{:>12}{:>12}\n", "quantity", "unit", "peak", "at [s]",
+                   "RMS", "cubic mean", "travel mean", "min", "max");
   const long nq = static_cast<long>(h.quantities.size());
+  const size_t n = model.axes.size();
   for (long j = 0; j < nq; ++j) {
+    const LoadQuantity& q = h.quantities[static_cast<size_t>(j)];
     const QuantityStats st = summarize(h.t, h.values.data() + j, nq);
     const auto c = [](double v) { return v == 0 ? 0.0 : v; };
-    s += fmt::format("{:<30}{:>5}{:>12.1f}{:>9.3f}{:>12.1f}{:>12.1f}{:>12.1f}{:>12.1f}\n", h.quantities[j].name,
-                     h.quantities[j].unit, st.peak, st.t_peak, c(st.rms), c(st.cubic_mean), c(st.min), c(st.max));
+    const bool roller = q.kind == QuantityKind::roller_radial || q.kind == QuantityKind::roller_axial;
+    const double tm = roller ? travel_mean(h, n, static_cast<size_t>(q.axis), j, nq, 10.0 / 3) : std::nan("");
+    s += fmt::format("{:<30}{:>5}{:>12.1f}{:>9.3f}{:>12.1f}{:>12.1f}{:>12}{:>12.1f}{:>12.1f}\n", q.name, q.unit,
+                     st.peak, st.t_peak, c(st.rms), c(st.cubic_mean),
+                     std::isnan(tm) ? "-" : fmt::format("{:.1f}", c(tm)), c(st.min), c(st.max));
   }
-  s += "\nRMS and cubic mean are time averages over the cycle; the cubic mean (1/T int |F|^3 dt)^(1/3) is the\n"
-       "equivalent load of bearing and roller life.\n";
+  s += "\nRMS and cubic mean are time averages over the cycle, (1/T int |F|^2 dt)^(1/2) and (1/T int |F|^3 dt)^(1/3)\n"
+       "(the motors' RMS torque is of this kind). The travel mean of a roller, (int |F|^(10/3) ds / int ds)^(3/10)\n"
+       "over its axis' travel s, is the equivalent load of its rating life (gantry size uses it, times fw).\n";
   return s;
 }
 

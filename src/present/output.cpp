@@ -175,9 +175,10 @@ std::string state_table(const Model& model, const State& state) {
   std::string s = fmt::format("{:<8}{:>16}{:>16}{:>18}\n", "axis", "position", "velocity", "acceleration");
   for (int k = 0; k < model.n_axes(); ++k) {
     const bool rot = model.axes[k].kind == AxisKind::rotary;
-    s += fmt::format("{:<8}{:>12.4g} {:<3}{:>12.4g} {:<3}{:>12.4g} {:<5}\n", model.axes[k].name,
+    // units as the input takes them: rad/s (not r/s, which reads as revolutions), m/s^2
+    s += fmt::format("{:<8}{:>12.4g} {:<3}{:>12.4g} {:<5}{:>12.4g} {:<7}\n", model.axes[k].name,
                      clean(rot ? state.q[k] * 180 / M_PI : state.q[k] * 1e3), rot ? "deg" : "mm", clean(state.v[k]),
-                     rot ? "r/s" : "m/s", clean(state.a[k]), rot ? "r/s2" : "m/s2");
+                     rot ? "rad/s" : "m/s", clean(state.a[k]), rot ? "rad/s^2" : "m/s^2");
   }
   return s;
 }

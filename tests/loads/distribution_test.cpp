@@ -98,6 +98,40 @@ TEST_F(ReferenceModel, SymmetricLayoutSharesACentredLoadEqually) {
   for (const RollerLoad& r : x.rollers) EXPECT_NEAR(r.radial_N, -x.centre_load_W.force.z() / 4, 1e-9);
 }
 
+// A slide whose mass centre is on its drive's line, at rest: the drive takes its weight and the
+// guide no load at all, so its cam followers carry nothing and none of them lifts off.
+TEST(Distribution, NoGuideLoadLiftsNothingOff) {
+  Model m = vertical_slide(10);
+  m.bodies[0].com = {0, 0, -1};
+  // MixedRollerLayoutIsInEquilibrium's layout: four cam followers along X, two carriages along Y
+  for (const double height : {-0.2, 0.2})
+    for (const double side : {1.0, -1.0}) {
+      Roller r;
+      r.name = "C" + std::to_string(m.axes[0].rollers.size());
+      r.p_OR = {side * 0.05, 0, height};
+      r.radial = {-side, 0, 0};
+      m.axes[0].rollers.push_back(r);
+    }
+  for (const double height : {-0.2, 0.2}) {
+    Roller r;
+    r.name = "K" + std::to_string(m.axes[0].rollers.size());
+    r.p_OR = {0.05, 0.04, height};
+    r.radial = Vector3::UnitY();
+    r.has_axial = true;
+    r.axial = Vector3::UnitX();
+    r.bilateral = true;
+    m.axes[0].rollers.push_back(r);
+  }
+  finalize_model(m);
+  Data d(m);
+  evaluate_loads(m, State::rest(m), d);
+  ASSERT_NEAR(d.axis[0].guide_load_W.force.norm() + d.axis[0].guide_load_W.moment.norm(), 0, 1e-12);
+  for (const RollerLoad& r : d.axis[0].rollers) {
+    EXPECT_EQ(r.radial_N, 0);
+    EXPECT_FALSE(r.lift_off);
+  }
+}
+
 // Two racks 1.8 m apart across a horizontal axis X carrying 100 kg at y = 0.5 m: at 2 m/s^2 the
 // drives push 200 N, and a beam on two supports puts F (0.9 + 0.5) / 1.8 = 155.6 N on the near
 // rack and 44.4 N on the far one (the lever rule), that is F/2 +- M_z / L with M_z = 100 N*m.

@@ -40,8 +40,8 @@ CyclePlan plan_cycle(const Model& model, const Cycle& cycle);
 void cycle_state_at(const Model& model, const CyclePlan& plan, double t, State& state);
 
 // Statistics of one quantity over the cycle, time-weighted (trapezoidal rule on the samples): the
-// peak |f| and when, the extremes, the mean, the RMS and the cubic mean (1/T int |f|^3 dt)^(1/3),
-// the equivalent load of bearing and roller life (ISO 281's mean load for a variable load).
+// peak |f| and when, the extremes, the mean, the RMS and the cubic mean (1/T int |f|^3 dt)^(1/3).
+// Both are time averages; a guide's life takes the mean over its travel instead (guide_check.hpp).
 struct QuantityStats {
   double peak = 0, t_peak = 0, min = 0, max = 0, mean = 0, rms = 0, cubic_mean = 0;
 };
