@@ -12,7 +12,7 @@ namespace gantry {
 // loads. Needs reduce_loads_to_centres; writes the rest of data.axis.
 void distribute_loads(const Model& model, Data& data);
 
-// The first half of distribute_loads for axis k: writes drive, per_drive and guide_load_W, and
+// The first half of distribute_loads for axis k: writes drive, per_drive_N, per_drive and guide_load_W, and
 // returns the right-hand side b = -[guide force; guide moment] of the roller equations A x = b, in
 // the carrier frame at the centre (unscaled, N and N*m). Needs reduce_loads_to_centres.
 Vector6 split_drive_load(const Model& model, Data& data, int k);

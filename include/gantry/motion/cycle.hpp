@@ -49,7 +49,7 @@ struct QuantityStats {
 QuantityStats summarize(const std::vector<double>& t, const double* f, long stride = 1);
 
 // The time history: samples every 1/rate from 0 and at the end, each with its state and every
-// quantity of envelope_quantities(model).
+// quantity of load_quantities(model).
 struct LoadHistory {
   std::vector<LoadQuantity> quantities;  // names and units, in load_quantities' order
   std::vector<double> t;                 // [s]
