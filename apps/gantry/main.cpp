@@ -282,7 +282,7 @@ int run_size(const SizeCliOptions& o) {
 }
 
 struct DesignCliOptions {
-  std::string file, output, format = "table", catalog, rate = "1 kHz", part_masses = "on";
+  std::string file, output, format = "table", catalog, rate = "1 kHz", part_masses = "on", rank;
   int top = 5;
   bool fastest = false;
 };
@@ -294,11 +294,11 @@ int run_design(const DesignCliOptions& o) {
   const gantry::CatalogSet catalogs = catalogs_for(o.catalog);
   gantry::DesignOptions options;
   options.run.rate = parse_rate(o.rate, "gantry design");
-  options.run.sizing.top = o.top;
+  options.top = o.top > 0 ? o.top : 100;  // 0: all, as many as the walk finds within its budget
   options.run.part_masses = o.part_masses == "on";
   options.fastest = o.fastest;
+  if (!o.rank.empty()) options.ranking = o.rank == "price" ? gantry::PartRanking::price : gantry::PartRanking::mass;
   gantry::DesignResult design = gantry::design_robot(model, catalogs, options);
-  if (o.top > 0 && static_cast<int>(design.designs.size()) > o.top) design.designs.resize(static_cast<size_t>(o.top));
   emit(gantry::format_design(design.model, design, format_of(o.format)), o.output);
   print_warnings(diag.warnings);
   const bool pass = !design.designs.empty() && design.designs.front().sizing.pass;
@@ -539,6 +539,11 @@ int main(int argc, char** argv) {
   design->add_flag("--fastest", dso.fastest,
                    "Also find the shortest cycle the design's parts pass, and what limits each axis");
   design->add_option("--top", dso.top, "Designs listed (default 5, 0: all)")->check(CLI::Range(0, 1000000));
+  design
+      ->add_option("--rank", dso.rank,
+                   "mass or price: what the designs are ranked by (default: price where every catalog row "
+                   "searched has one, else mass)")
+      ->check(CLI::IsMember({"mass", "price"}));
   design->add_option("--format", dso.format, "table (default), json, or csv (the bills of materials)")
       ->check(CLI::IsMember({"table", "json", "csv"}));
   design->add_option("--rate", dso.rate, "Sampling rate of the cycle's history, e.g. 1kHz (default)");

@@ -77,16 +77,19 @@ json design_json(const Model& model, const DesignResult& d) {
   const json performance = {
       {"payload_capacity_kg", d.performance.payload_capacity ? json(*d.performance.payload_capacity) : json(nullptr)},
       {"axes", axes}};
-  return {{"scenario", model.name}, {"requirements", req},        {"designs", designs},
-          {"fastest", fastest},     {"performance", performance}, {"notes", d.notes}};
+  return {{"scenario", model.name}, {"requirements", req}, {"ranked_by", to_string(d.ranking)},
+          {"designs", designs},     {"fastest", fastest},  {"performance", performance},
+          {"notes", d.notes}};
 }
 
 std::string design_table(const Model& model, const DesignResult& d) {
-  std::string s;
+  std::string s = fmt::format("{} design{}, ranked by {}\n", d.designs.size(), d.designs.size() == 1 ? "" : "s",
+                              to_string(d.ranking));
   for (const Design& x : d.designs) {
-    s += fmt::format("design {}: {}, {} kg of parts{}, cycle {:.3f} s ({:.4g} picks a minute)\n", x.rank,
+    s += fmt::format("\ndesign {}: {}, {} kg of parts{}{}, cycle {:.3f} s ({:.4g} picks a minute)\n", x.rank,
                      x.sizing.pass ? "PASS" : "FAIL", plain_decimal(x.mass_kg, 2),
-                     x.mass_complete ? "" : " (some parts without a mass)", x.sizing.cycle_time,
+                     x.mass_complete ? "" : " (some parts without a mass)",
+                     x.price ? ", price " + plain_decimal(*x.price, 2) : "", x.sizing.cycle_time,
                      60 / x.sizing.cycle_time);
     s += format_sizing(model, x.sizing, Format::table);
   }

@@ -16,10 +16,21 @@
 namespace gantry {
 namespace {
 
+using Schema = std::map<std::string, std::vector<CatalogColumnSpec>>;
+
+// every kind's optional price, before its source: what gantry design ranks by where every row of
+// the catalogs it searches has one
+Schema with_price(Schema s) {
+  for (auto& [kind, columns] : s)
+    columns.insert(columns.end() - 1, CatalogColumnSpec{"price", "number", false,
+                                                        "price of one unit, in one currency across the catalogs"});
+  return s;
+}
+
 // The schema of every kind (docs/catalogs.md). Text columns hold words; the others numbers in the
 // header's unit, or plain numbers for "number".
-const std::map<std::string, std::vector<CatalogColumnSpec>>& schema() {
-  static const std::map<std::string, std::vector<CatalogColumnSpec>> s = {
+const Schema& schema() {
+  static const Schema s = with_price({
       {"cam_followers",
        {{"id", "text", true, "designation"},
         {"C", "force", true, "basic dynamic load rating"},
@@ -120,7 +131,7 @@ const std::map<std::string, std::vector<CatalogColumnSpec>>& schema() {
         {"resistor_peak_power", "power", false, "peak power of the braking resistor"},
         {"mass", "mass", false, "mass of the drive"},
         {"source", "text", true, "where the values come from, or 'illustrative'"}}},
-  };
+  });
   return s;
 }
 

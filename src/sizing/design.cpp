@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <set>
 
 #include "checks.hpp"
 #include "gantry/model/finalize.hpp"
@@ -231,20 +233,201 @@ std::optional<double> payload_capacity(const Model& named, const CatalogSet& cat
   return f ? std::optional<double>(*f * payload) : std::optional<double>(0.0);
 }
 
-DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const DesignOptions& options) {
-  DesignResult out;
-  SizedRobot sized = size_robot(model, catalogs, options.run);
-  out.model = sized.model;
+PartRanking default_design_ranking(const Model& model, const CatalogSet& catalogs) {
+  std::vector<std::string> kinds = {"motors", "gearboxes"};
+  for (const Axis& a : model.axes) {
+    if (!a.rollers.empty() && !(a.components.guide && !a.components.guide->search))
+      kinds.push_back(a.rollers.front().bilateral ? "carriages" : "cam_followers");
+    if (a.kind == AxisKind::linear && !a.components.screw && !a.components.belt) kinds.push_back("racks");
+  }
+  for (const std::string& kind : kinds) {
+    const Catalog c = catalogs.of_kind(kind);
+    if (c.rows.empty()) return PartRanking::mass;
+    for (const CatalogRow& row : c.rows)
+      if (!row.get("price")) return PartRanking::mass;
+  }
+  return PartRanking::price;
+}
+
+namespace {
+
+// a design from a sizing: its installed mass (servo drives apart: they sit in the cabinet) and its
+// price (every line's, the drives' too), each summed over quantity x unit
+Design design_of(const RobotSizing& sizing) {
   Design d;
-  for (const AxisSizing& a : sized.sizing.axes)
+  double price = 0;
+  bool priced = true;
+  for (const AxisSizing& a : sizing.axes)
     for (const BomLine& l : a.bom) {
-      if (l.kind == "servo_drive") continue;  // in the cabinet: not installed mass
+      if (l.price)
+        price += *l.price * l.quantity;
+      else
+        priced = false;
+      if (l.kind == "servo_drive") continue;
       if (l.mass)
         d.mass_kg += *l.mass * l.quantity;
       else
         d.mass_complete = false;
     }
-  d.sizing = sized.sizing;
+  if (priced) d.price = price;
+  d.sizing = sizing;
+  return d;
+}
+
+// the order of designs: by the ranking's total where it is complete, those without it after, by mass
+bool better(const Design& a, const Design& b, PartRanking r) {
+  if (r == PartRanking::price && a.price.has_value() != b.price.has_value()) return a.price.has_value();
+  if (r == PartRanking::price && a.price && *a.price != *b.price) return *a.price < *b.price;
+  if (a.mass_complete != b.mass_complete) return a.mass_complete;
+  return a.mass_kg < b.mass_kg;
+}
+
+// one axis' alternative: a guide row and a drive train of its lists, and what they cost together
+struct Choice {
+  std::string guide;  // "" : the axis has no guide to choose
+  const DriveCandidate* train = nullptr;
+  double cost = 0;  // quantity x unit cost, missing costs counted as a large one
+};
+
+// The choices of an axis at design 1's loads: every passing guide of its list with every passing
+// train, cheapest first (the first is design 1's own).
+std::vector<Choice> choices_of(const AxisSizing& a, const Axis& axis) {
+  constexpr double kMissing = 1e9;  // a row without the column ranks after every row with it
+  int guides = static_cast<int>(axis.rollers.size()), drives = axis.kind == AxisKind::linear ? axis.drive.count : 1;
+  std::vector<std::pair<std::string, double>> g;
+  for (const auto& [id, cost] : a.guide_candidates) g.emplace_back(id, cost ? *cost * guides : kMissing);
+  if (g.empty()) g.emplace_back("", 0.0);
+  std::vector<const DriveCandidate*> t;
+  for (const DriveCandidate& c : a.candidates) t.push_back(&c);
+  if (t.empty()) t.push_back(nullptr);
+  std::vector<Choice> out;
+  for (const auto& [id, gc] : g)
+    for (const DriveCandidate* c : t) out.push_back({id, c, gc + (c ? (c->cost ? *c->cost * drives : kMissing) : 0.0)});
+  std::stable_sort(out.begin(), out.end(), [](const Choice& x, const Choice& y) { return x.cost < y.cost; });
+  return out;
+}
+
+// the scenario with axis k's guide and drive train named as in a choice (the encoder and servo
+// drive left to choose)
+void name_choice(Model& m, size_t k, const Choice& c, const CatalogSet& catalogs) {
+  Axis& axis = m.axes[k];
+  const auto name = [&](std::optional<ComponentSpec>& s, const std::string& kind, const std::string& id,
+                        const std::string& what) {
+    if (id.empty() || (s && !s->search)) return;  // nothing to choose, or named by the scenario
+    ComponentSpec spec = s ? *s : ComponentSpec{};
+    spec.kind = kind;
+    spec.catalog.clear();
+    for (const auto& [cat, rows] : catalogs.catalogs)
+      if (catalog_kind_of(cat) == kind && rows.find(id)) {
+        spec.catalog = cat;
+        break;
+      }
+    spec.id = id;
+    spec.ratings.reset();
+    spec.search = false;
+    if (spec.where.empty()) spec.where = fmt::format("axis '{}' {}", axis.name, what);
+    s = spec;
+  };
+  if (!axis.rollers.empty())
+    name(axis.components.guide, axis.rollers.front().bilateral ? "carriages" : "cam_followers", c.guide, "guide");
+  if (c.train) {
+    name(axis.components.motor, "motors", c.train->motor, "motor");
+    name(axis.components.gearbox, "gearboxes", c.train->gearbox, "gearbox");
+    name(axis.components.pinion, "racks", c.train->pinion, "pinion");
+  }
+}
+
+// the parts of a sizing as one text, to tell designs apart
+std::string parts_key(const RobotSizing& r) {
+  std::string s;
+  for (const AxisSizing& a : r.axes)
+    for (const BomLine& l : a.bom) s += l.kind + "=" + l.catalog + "/" + l.id + ";";
+  return s;
+}
+
+// Designs 2 to top: the combinations of the axes' choices in order of their summed cost (a
+// best-first walk over the index vectors, each step one axis' next choice), each sized as a whole
+// with its parts named and kept where it passes, until `top` designs or `budget` sizings.
+void alternative_designs(const Model& model, const CatalogSet& catalogs, const SizingRunOptions& run,
+                         const RobotSizing& first, PartRanking ranking, int top, std::vector<Design>& designs,
+                         std::vector<std::string>& notes) {
+  const size_t n = first.axes.size();
+  std::vector<std::vector<Choice>> lists(n);
+  for (size_t i = 0; i < n; ++i)
+    lists[i] = choices_of(first.axes[i], model.axes[static_cast<size_t>(first.axes[i].axis)]);
+  const auto total = [&](const std::vector<size_t>& idx) {
+    double c = 0;
+    for (size_t i = 0; i < n; ++i) c += lists[i][idx[i]].cost;
+    return c;
+  };
+  using Entry = std::pair<double, std::vector<size_t>>;
+  const auto worse = [](const Entry& a, const Entry& b) { return a.first > b.first; };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+  std::set<std::vector<size_t>> seen;
+  std::set<std::string> have;
+  for (const Design& d : designs) have.insert(parts_key(d.sizing));
+  const std::vector<size_t> zero(n, 0);
+  seen.insert(zero);
+  const auto push_next = [&](const std::vector<size_t>& idx) {
+    for (size_t i = 0; i < n; ++i) {
+      if (idx[i] + 1 >= lists[i].size()) continue;
+      std::vector<size_t> next = idx;
+      ++next[i];
+      if (seen.insert(next).second) open.emplace(total(next), next);
+    }
+  };
+  push_next(zero);
+  const int budget = 4 * top + 4;
+  int sized = 0, failed = 0;
+  while (!open.empty() && static_cast<int>(designs.size()) < top && sized < budget) {
+    const std::vector<size_t> idx = open.top().second;
+    open.pop();
+    push_next(idx);
+    Model m = model;
+    for (size_t i = 0; i < n; ++i) name_choice(m, static_cast<size_t>(first.axes[i].axis), lists[i][idx[i]], catalogs);
+    ++sized;
+    try {
+      SizedRobot r = size_robot(m, catalogs, run);
+      if (!r.sizing.pass || !have.insert(parts_key(r.sizing)).second) {
+        failed += r.sizing.pass ? 0 : 1;
+        continue;
+      }
+      designs.push_back(design_of(r.sizing));
+    } catch (const InputError&) {
+      ++failed;  // a combination whose choices cycle: not a design
+    }
+  }
+  notes.push_back(fmt::format(
+      "designs 2 to {} are the next combinations of each axis' {} best passing guides and drive trains (by their "
+      "summed {}), each sized again with its own masses: {} sized, {} failed as a whole",
+      top, run.sizing.top, to_string(ranking), sized, failed));
+}
+
+}  // namespace
+
+DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const DesignOptions& options) {
+  DesignResult out;
+  out.ranking = options.ranking ? *options.ranking : default_design_ranking(model, catalogs);
+  if (out.ranking == PartRanking::smallest) out.ranking = PartRanking::mass;
+  SizingRunOptions run = options.run;
+  run.sizing.ranking = out.ranking;
+  run.sizing.top = std::max(run.sizing.top, options.top);
+  SizedRobot sized = size_robot(model, catalogs, run);
+  out.model = sized.model;
+  out.designs.push_back(design_of(sized.sizing));
+  if (options.top > 1 && sized.sizing.pass)
+    alternative_designs(model, catalogs, run, sized.sizing, out.ranking, options.top, out.designs, out.notes);
+  std::stable_sort(out.designs.begin(), out.designs.end(),
+                   [&](const Design& a, const Design& b) { return better(a, b, out.ranking); });
+  for (size_t i = 0; i < out.designs.size(); ++i) out.designs[i].rank = static_cast<int>(i) + 1;
+  if (parts_key(out.designs.front().sizing) != parts_key(sized.sizing)) {
+    // a combination beat the settled design (lighter parts outboard made an axis inboard need more):
+    // the performance is the best design's, on its own parts' bodies
+    out.notes.push_back(
+        "the outside-in sizing's design is not the best: a combination with other parts outboard ranks first");
+    sized = size_robot(with_named_parts(model, out.designs.front().sizing), catalogs, run);
+    out.model = sized.model;
+  }
   const Model named = with_named_parts(model, sized.sizing);
   const size_t n = model.axes.size();
   out.performance.v_max_reachable.assign(n, 0.0);
@@ -267,10 +450,12 @@ DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const 
   }
   out.performance.payload_capacity = payload_capacity(named, catalogs, options.run, options.tolerance);
   if (options.fastest) out.fastest = fastest_cycle(named, catalogs, options.run, options.tolerance);
-  out.designs.push_back(std::move(d));
-  out.notes.push_back(
-      "the design is the outside-in sizing's: each axis takes the smallest passing part of each kind with the "
-      "parts outboard of it fixed; other combinations are not ranked");
+  out.notes.insert(out.notes.begin(),
+                   fmt::format("design 1 is the outside-in sizing's: each axis takes its {} passing guide and drive "
+                               "train with the parts outboard of it fixed (ranked by {}{})",
+                               out.ranking == PartRanking::price ? "cheapest" : "lightest", to_string(out.ranking),
+                               out.ranking == PartRanking::price ? ": every catalog row searched has a price"
+                                                                 : ", a row without a mass counted after those with"));
   return out;
 }
 

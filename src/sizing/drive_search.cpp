@@ -97,7 +97,39 @@ GuideRating guide_rating(const CatalogRow& row, bool carriage) {
   return g;
 }
 
+const char* to_string(PartRanking r) {
+  switch (r) {
+    case PartRanking::mass:
+      return "mass";
+    case PartRanking::price:
+      return "price";
+    default:
+      return "smallest";
+  }
+}
+
+std::string ranking_column(PartRanking r) { return r == PartRanking::smallest ? "" : to_string(r); }
+
 namespace {
+
+// a train's cost in a column (mass, price): its motor's, gearbox's and pinion's summed, nullopt
+// when one of them lacks it
+std::optional<double> train_cost(const std::string& column, const CatalogRow& m, const CatalogRow& g,
+                                 const CatalogRow* r) {
+  const std::optional<double> a = m.get(column), b = g.get(column);
+  const std::optional<double> c = r ? r->get(column) : std::optional<double>(0.0);
+  if (!a || !b || !c) return std::nullopt;
+  return *a + *b + *c;
+}
+
+// the least of a column over a catalog's rows that have it (0 for no catalog); nullopt when none has
+std::optional<double> least(const Catalog* c, const std::string& column) {
+  if (!c) return 0.0;
+  std::optional<double> best;
+  for (const CatalogRow& row : c->rows)
+    if (const std::optional<double> v = row.get(column)) best = best ? std::min(*best, *v) : *v;
+  return best;
+}
 
 // Checks every motor x gearbox (x rack) combination and hands each candidate, with its pass flag
 // and its motor's rated torque, to `take`.
@@ -107,7 +139,8 @@ template <class Take>
 void for_each_combination(const Model& model, int k, const DriveTrainSpec& base, const Catalog& motors,
                           const Catalog& gearboxes, const Catalog* racks, const Envelope& envelope,
                           const CyclePlan& plan, const LoadHistory& history, bool passing_only, bool prune, Take take,
-                          const std::function<bool(const CatalogRow&)>& stop_before = {}) {
+                          const std::function<bool(const CatalogRow&)>& stop_before = {},
+                          const std::string& cost_column = "") {
   GANTRY_THROW_UNLESS(k >= 0 && k < model.n_axes(), "no such axis");
   // a screw or belt axis keeps its screw or belt; a rack axis searches the racks too
   const bool linear = model.axes[k].kind == AxisKind::linear && !base.screw && !base.belt;
@@ -129,6 +162,7 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
         if (screen && screened_out(*screen, model, k, s)) continue;
         DriveCandidate c;
         c.motor = m.id, c.gearbox = g.id, c.pinion = linear ? racks->rows[r].id : "";
+        if (!cost_column.empty()) c.cost = train_cost(cost_column, m, g, linear ? &racks->rows[r] : nullptr);
         c.verdicts = check_drive_train(model, k, s, envelope, plan, history);
         // a train must hold the load cases too (an emergency stop, a crash load)
         for (const LoadCase& lc : model.load_cases) add_load_case_checks(model, k, lc, nullptr, &s, c.verdicts);
@@ -150,38 +184,67 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
 std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const DriveTrainSpec& base,
                                                 const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                 const Envelope& envelope, const CyclePlan& plan,
-                                                const LoadHistory& history, int top, bool prune) {
+                                                const LoadHistory& history, int top, bool prune, PartRanking ranking) {
+  const std::string column = ranking_column(ranking);
+  const bool linear = model.axes[static_cast<size_t>(k)].kind == AxisKind::linear && !base.screw && !base.belt;
   std::vector<DriveCandidate> passing;
   std::vector<double> rated;  // of each passing candidate's motor, for the ranking
-  // Pruned with a `top`, the motors go smallest rated torque first, and the search stops before a
-  // motor rated above the top-th passing candidate's: every train of it or of a later motor ranks
-  // after those (the ranking is by rated torque first), so the top ones are the same.
-  Catalog by_torque = motors;
+  // the ranking's order: complete costs first, smallest first; then the smallest motor; then the
+  // largest margin
+  const auto before = [&](size_t a, size_t b) {
+    const DriveCandidate &x = passing[a], &y = passing[b];
+    if (!column.empty() && x.cost.has_value() != y.cost.has_value()) return x.cost.has_value();
+    if (!column.empty() && x.cost && *x.cost != *y.cost) return *x.cost < *y.cost;
+    if (rated[a] != rated[b]) return rated[a] < rated[b];
+    return x.margin > y.margin;
+  };
+  // Pruned with a `top`, the motors go in the ranking's order (rated torque, or their own cost with
+  // the rows without it last), and the search stops before a motor none of whose trains can rank
+  // among the top ones found: rated above the top-th's motor, or (mass, price) costing with the
+  // least gearbox and pinion more than the top-th's train, or lacking the column (its trains rank
+  // after every complete one).
+  Catalog order_m = motors;
   const bool early = prune && top > 0;
+  const std::optional<double> least_rest = [&]() -> std::optional<double> {
+    if (column.empty()) return 0.0;
+    const std::optional<double> g = least(&gearboxes, column), r = least(linear ? racks : nullptr, column);
+    if (!g || !r) return std::nullopt;
+    return *g + *r;
+  }();
+  const auto key = [&](const CatalogRow& m) {
+    if (column.empty()) return m.get("rated_torque").value_or(0);
+    const std::optional<double> v = m.get(column);
+    return v ? *v : std::numeric_limits<double>::infinity();
+  };
   if (early)
-    std::stable_sort(by_torque.rows.begin(), by_torque.rows.end(), [](const CatalogRow& a, const CatalogRow& b) {
-      return a.get("rated_torque").value_or(0) < b.get("rated_torque").value_or(0);
-    });
+    std::stable_sort(order_m.rows.begin(), order_m.rows.end(),
+                     [&](const CatalogRow& a, const CatalogRow& b) { return key(a) < key(b); });
   const auto stop_before = [&](const CatalogRow& m) {
     if (!early || static_cast<int>(passing.size()) < top) return false;
-    std::vector<double> r = rated;
-    std::nth_element(r.begin(), r.begin() + (top - 1), r.end());
-    return m.get("rated_torque").value_or(0) > r[static_cast<size_t>(top - 1)];
+    if (column.empty()) {
+      std::vector<double> r = rated;
+      std::nth_element(r.begin(), r.begin() + (top - 1), r.end());
+      return m.get("rated_torque").value_or(0) > r[static_cast<size_t>(top - 1)];
+    }
+    std::vector<double> costs;
+    for (const DriveCandidate& c : passing)
+      if (c.cost) costs.push_back(*c.cost);
+    if (static_cast<int>(costs.size()) < top || !least_rest) return false;
+    std::nth_element(costs.begin(), costs.begin() + (top - 1), costs.end());
+    const std::optional<double> own = m.get(column);
+    return !own || *own + *least_rest > costs[static_cast<size_t>(top - 1)];
   };
   for_each_combination(
-      model, k, base, early ? by_torque : motors, gearboxes, racks, envelope, plan, history, true, prune,
+      model, k, base, early ? order_m : motors, gearboxes, racks, envelope, plan, history, true, prune,
       [&](DriveCandidate c, bool pass, double rated_torque) {
         if (!pass) return;
         passing.push_back(std::move(c));
         rated.push_back(rated_torque);
       },
-      stop_before);
+      stop_before, column);
   std::vector<size_t> order(passing.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    if (rated[a] != rated[b]) return rated[a] < rated[b];
-    return passing[a].margin > passing[b].margin;
-  });
+  std::stable_sort(order.begin(), order.end(), before);
   std::vector<DriveCandidate> out;
   for (size_t i = 0; i < order.size() && (top <= 0 || static_cast<int>(out.size()) < top); ++i) {
     out.push_back(std::move(passing[order[i]]));

@@ -67,10 +67,12 @@ std::vector<CatalogRow> sorted_by(Catalog c, const std::string& column) {
   return c.rows;
 }
 
-// The guide: the named rating, or the catalog's row with the smallest C0 whose every roller passes
-// (the largest one, failing, when none does); the load cases' static checks are part of the choice.
+// The guide: the named rating, or the catalog's first row in the ranking's order (the smallest C0,
+// or the lightest or cheapest, those without the column last by C0) whose every roller passes (the
+// largest one, failing, when none does); the load cases' static checks are part of the choice.
+// Each row's checks do not depend on the others', so the first that passes is the best.
 void size_guide(const Model& model, int k, const CatalogSet& catalogs, const Envelope& env, const CyclePlan& plan,
-                const LoadHistory& history, AxisSizing& out) {
+                const LoadHistory& history, const SizingOptions& options, AxisSizing& out) {
   const Axis& axis = model.axes[k];
   if (axis.rollers.empty()) return;
   const bool carriage = axis.rollers.front().bilateral;
@@ -84,25 +86,35 @@ void size_guide(const Model& model, int k, const CatalogSet& catalogs, const Env
     return;
   }
   const std::string kind = carriage ? "carriages" : "cam_followers";
-  const std::vector<CatalogRow> rows = sorted_by(catalogs.of_kind(kind), "C0");
+  std::vector<CatalogRow> rows = sorted_by(catalogs.of_kind(kind), "C0");
+  const std::string column = ranking_column(options.ranking);
+  if (!column.empty())
+    std::stable_sort(rows.begin(), rows.end(), [&](const CatalogRow& a, const CatalogRow& b) {
+      const double x = a.get(column).value_or(std::numeric_limits<double>::infinity());
+      return x < b.get(column).value_or(std::numeric_limits<double>::infinity());
+    });
   if (rows.empty()) {
     out.notes.push_back(fmt::format("guide: no {} catalog rows to choose from, not checked", kind));
     return;
   }
-  for (size_t i = 0; i < rows.size(); ++i) {
+  const std::string order = column.empty() ? "the smallest C0" : fmt::format("the smallest {} (then C0)", column);
+  const size_t wanted = options.top > 0 ? static_cast<size_t>(options.top) : rows.size();
+  for (size_t i = 0; i < rows.size() && out.guide_candidates.size() < wanted; ++i) {
     // the guide's rule and options, where [axis.guide] gives them without a row
     const GuideRating g = guide_from(rows[i], spec, carriage, model.requirements);
     std::vector<ComponentVerdict> v = check_guide(model, k, g, env, plan, history);
     for (const LoadCase& c : model.load_cases) add_load_case_checks(model, k, c, &g, nullptr, v);
-    if (all_pass(v) || i + 1 == rows.size()) {
+    const bool pass = all_pass(v);
+    if (pass) out.guide_candidates.emplace_back(g.id, column.empty() ? std::nullopt : rows[i].get(column));
+    if (!out.guide.empty()) continue;  // chosen already: only the alternatives are listed
+    if (pass || i + 1 == rows.size()) {
       out.guide = g.id;
       out.components = std::move(v);
-      out.notes.push_back(all_pass(out.components)
-                              ? fmt::format("guide {}: the {} row with the smallest C0 that passes", g.id, kind)
-                              : fmt::format("guide {}: no {} row passes; the largest is shown", g.id, kind));
+      out.notes.push_back(pass ? fmt::format("guide {}: the {} row with {} that passes", g.id, kind, order)
+                               : fmt::format("guide {}: no {} row passes; the {} is shown", g.id, kind,
+                                             column.empty() ? "largest" : "last in that order"));
       if (spec && carriage)
         out.notes.back() += fmt::format(" (by the {} rule and the options of [axis.guide])", to_string(g.rule.kind));
-      return;
     }
   }
 }
@@ -276,12 +288,15 @@ std::optional<DriveTrainSpec> size_drive(const Model& model, int k, const Catalo
   const bool all_named = c.motor && c.gearbox && (!linear || c.pinion);
   if (!all_named) {
     out.candidates = search_drive_trains(model, k, base, motors, gearboxes, linear ? &racks : nullptr, env, plan,
-                                         history, options.top);
-    out.notes.push_back(fmt::format(
-        "drive train: {} of the motor x gearbox{} combinations pass (ranked by the smallest rated torque, then the "
-        "margin){}",
-        out.candidates.size(), linear ? " x pinion" : "",
-        c.motor || c.gearbox || c.pinion ? "; the named components fixed" : ""));
+                                         history, options.top, true, options.ranking);
+    out.notes.push_back(
+        fmt::format("drive train: {} of the motor x gearbox{} combinations pass (ranked by {}, then the margin){}",
+                    out.candidates.size(), linear ? " x pinion" : "",
+                    options.ranking == PartRanking::smallest
+                        ? std::string("the smallest rated torque")
+                        : fmt::format("the least {} of {} (rows without it last)", ranking_column(options.ranking),
+                                      linear ? "motor, gearbox and pinion" : "motor and gearbox"),
+                    c.motor || c.gearbox || c.pinion ? "; the named components fixed" : ""));
   }
   const std::optional<DriveCandidate> chosen =
       !out.candidates.empty()
@@ -441,9 +456,10 @@ namespace {
 // and its mass.
 BomLine bom_line(const CatalogSet& catalogs, const std::string& kind, const std::string& catalog_kind,
                  const std::string& id, const std::optional<ComponentSpec>& spec, int quantity) {
-  BomLine line{kind, id, "", quantity, std::nullopt};
+  BomLine line{kind, id, "", quantity, std::nullopt, std::nullopt};
   if (spec && spec->ratings && spec->id == id) {
     line.mass = spec->ratings->get("mass");
+    line.price = spec->ratings->get("price");
     return line;
   }
   for (const auto& [name, catalog] : catalogs.catalogs) {
@@ -451,6 +467,7 @@ BomLine bom_line(const CatalogSet& catalogs, const std::string& kind, const std:
     if (const CatalogRow* row = catalog.find(id)) {
       line.catalog = name;
       line.mass = row->get("mass");
+      line.price = row->get("price");
       return line;
     }
   }
@@ -504,7 +521,7 @@ AxisSizing size_axis(const Model& model, int k, const CatalogSet& catalogs, cons
                      const std::string& duty) {
   AxisSizing a;
   a.axis = k;
-  size_guide(model, k, catalogs, envelope, plan, history, a);
+  size_guide(model, k, catalogs, envelope, plan, history, options, a);
   if (!a.guide.empty()) a.notes.push_back("guide lives: " + duty);
   const Axis& axis = model.axes[k];
   if (drives_apart(axis))

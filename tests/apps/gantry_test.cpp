@@ -1479,21 +1479,30 @@ TEST_F(CliTest, SizeSaysWhichDutyApplies) {
 
 // ---- the design loop, as a user runs it ----
 
-// gantry design's JSON keys (a contract), on the ball-screw example: one design, its BOM, the
-// fastest cycle with what limits the axis, and the performance
+// gantry design's JSON keys (a contract), on the ball-screw example: the designs lightest first,
+// their BOMs, the fastest cycle with what limits the axis, and the performance
 TEST_F(CliTest, DesignJsonHasTheContractKeys) {
   const std::string scenario = shell_quote((kSourceDir / "examples" / "screw_axis.toml").string());
   const json j = run_json("design " + scenario + " --fastest --format json");
   for (const char* key : {"scenario", "requirements", "designs", "fastest", "performance"})
     EXPECT_TRUE(j.contains(key)) << key;
-  ASSERT_EQ(j["designs"].size(), 1u);
+  ASSERT_GE(j["designs"].size(), 1u);
+  ASSERT_LE(j["designs"].size(), 5u);  // --top's default
+  EXPECT_EQ(j["ranked_by"], "mass");
+  for (size_t r = 0; r < j["designs"].size(); ++r) {
+    EXPECT_EQ(j["designs"][r]["rank"], r + 1);
+    EXPECT_EQ(j["designs"][r]["verdict"], "pass");
+    if (r > 0) EXPECT_GE(j["designs"][r]["mass_kg"].get<double>(), j["designs"][r - 1]["mass_kg"].get<double>());
+  }
   const json& d = j["designs"][0];
   for (const char* key : {"rank", "mass_kg", "price", "verdict", "cycle_time_s", "picks_per_minute", "bom", "axes"})
     EXPECT_TRUE(d.contains(key)) << key;
   EXPECT_EQ(d["rank"], 1);
   EXPECT_TRUE(d["price"].is_null());
-  // the four MH 15 blocks are the only parts with a mass: 4 x 0.22 kg
-  EXPECT_NEAR(d["mass_kg"].get<double>(), 0.88, 1e-12);
+  // ranked by mass, the lightest carriage that passes: four HIWIN HGW15CC blocks, the only parts
+  // with a mass, 4 x 0.17 kg
+  EXPECT_EQ(d["bom"][0]["id"], "HGW15CC");
+  EXPECT_NEAR(d["mass_kg"].get<double>(), 4 * 0.17, 1e-12);
   EXPECT_NEAR(d["picks_per_minute"].get<double>(), 60 / d["cycle_time_s"].get<double>(), 1e-12);
   for (const json& l : d["bom"])
     for (const char* key : {"axis", "kind", "id", "catalog", "quantity", "mass_kg"})

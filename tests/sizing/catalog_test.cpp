@@ -95,7 +95,7 @@ TEST(Catalog, EveryMistakeNamesItsCell) {
             "c.csv:1:4: error: column 'C' needs its unit, expected 'C [unit]' with a force, like \"500 N\"");
   EXPECT_EQ(error_of("id,C [kN],C0 [kN],D [mm],source\n"),
             "c.csv:1:19: error: unknown column 'D' in a cam_followers catalog, expected one of id, C, C0, "
-            "outer_diameter, fr_max, track_capacity, mass, source");
+            "outer_diameter, fr_max, track_capacity, mass, price, source");
   // a misspelt column: the closest one is named, before any required column is found missing
   EXPECT_EQ(error_of("id,C [kN],C0 [kN],outer_diamter [mm],source\n"),
             "c.csv:1:19: error: unknown column 'outer_diamter' in a cam_followers catalog, did you mean "

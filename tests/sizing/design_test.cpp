@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gantry/io/scenario.hpp"
 #include "gantry/model/finalize.hpp"
@@ -135,6 +139,94 @@ TEST(Design, NamedPartsKeepTheChoices) {
   ASSERT_EQ(again.axes[0].bom.size(), first.axes[0].bom.size());
   for (size_t i = 0; i < first.axes[0].bom.size(); ++i) EXPECT_EQ(again.axes[0].bom[i].id, first.axes[0].bom[i].id);
   EXPECT_TRUE(again.axes[0].candidates.empty());  // nothing searched
+}
+
+// Ranked by mass, the designs are the lightest passing ones: against every motor x gearbox named in
+// turn and sized on its own (the parts' masses riding on the slide), sorted here by the masses of
+// their rows. The motors' own masses change what they must drive, so a motor can pass the search
+// at a lighter motor's loads and fail with its own mass: the walk sizes each design as a whole.
+TEST(Design, RankedDesignsAreTheLightestPassingOnes) {
+  CatalogSet set;
+  const double motor_mass[] = {1, 2, 12, 5, 3};
+  const double motor_peak[] = {0.5, 0.9, 1.0, 1.6, 2.5};
+  const double gear_mass[] = {0.5, 1.0, 1.6};
+  const double gear_t2b[] = {4, 9, 30};
+  std::string m = "id,rated_torque [N*m],peak_torque [N*m],max_speed [rpm],inertia [kg*cm^2],mass [kg],source\n";
+  for (int i = 0; i < 5; ++i)
+    m += "M" + std::to_string(i) + "," + std::to_string(motor_peak[i] / 2) + "," + std::to_string(motor_peak[i]) +
+         ",3000,1," + std::to_string(motor_mass[i]) + ",illustrative\n";
+  std::string g =
+      "id,ratio,efficiency,accel_torque [N*m],stop_torque [N*m],input_speed_max [rpm],inertia [kg*cm^2],mass "
+      "[kg],source\n";
+  for (int i = 0; i < 3; ++i)
+    g += "G" + std::to_string(i) + ",10,1," + std::to_string(gear_t2b[i]) + "," + std::to_string(2 * gear_t2b[i]) +
+         ",20000,0.1," + std::to_string(gear_mass[i]) + ",illustrative\n";
+  set.catalogs["motors"] = read_catalog(m, "motors.csv", "motors");
+  set.catalogs["gearboxes"] = read_catalog(g, "gearboxes.csv", "gearboxes");
+  set.catalogs["racks"] = read_catalog(
+      "id,module [mm],teeth,helix_angle [deg],force_table [N],mass [kg],source\nR,2,25,0,100000,0.4,illustrative\n",
+      "racks.csv", "racks");
+  // every combination named and sized on its own
+  std::vector<std::pair<double, std::string>> passing;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const std::string named = slide() + "[axis.motor]\ncatalog = \"motors\"\nid = \"M" + std::to_string(i) +
+                                "\"\n[axis.gearbox]\ncatalog = \"gearboxes\"\nid = \"G" + std::to_string(j) + "\"\n";
+      const Model model = compile_scenario(named, "slide.toml");
+      if (size_robot(model, set, SizingRunOptions{}).sizing.pass)
+        passing.emplace_back(motor_mass[i] + gear_mass[j] + 0.4, "M" + std::to_string(i) + "G" + std::to_string(j));
+    }
+  std::sort(passing.begin(), passing.end());
+  ASSERT_GE(passing.size(), 4u);
+  ASSERT_LE(passing.size(), 12u);  // some fail: the ranking is tested against a choice
+  DesignOptions options;
+  options.top = 4;
+  const DesignResult d = design_robot(compile_scenario(slide(), "slide.toml"), set, options);
+  EXPECT_EQ(d.ranking, PartRanking::mass);  // the racks, gearboxes and motors have no price
+  ASSERT_EQ(d.designs.size(), 4u);
+  for (size_t r = 0; r < 4; ++r) {
+    const Design& x = d.designs[r];
+    EXPECT_EQ(x.rank, static_cast<int>(r) + 1);
+    EXPECT_TRUE(x.sizing.pass);
+    EXPECT_NEAR(x.mass_kg, passing[r].first, 1e-9) << "rank " << r + 1;
+    std::string parts;
+    for (const BomLine& l : x.sizing.axes[0].bom)
+      if (l.kind == "motor" || l.kind == "gearbox") parts = l.kind == "motor" ? l.id + parts : parts + l.id;
+    // equal masses may come in either order
+    if (r + 1 < passing.size() && passing[r].first != passing[r + 1].first &&
+        (r == 0 || passing[r].first != passing[r - 1].first))
+      EXPECT_EQ(parts, passing[r].second) << "rank " << r + 1;
+  }
+}
+
+// Where every row searched has a price, the designs rank by it (the servo drive's price counted).
+TEST(Design, PricesRankTheDesignsWhereEveryRowHasOne) {
+  CatalogSet set;
+  set.catalogs["motors"] = read_catalog(
+      "id,rated_torque [N*m],peak_torque [N*m],max_speed [rpm],inertia [kg*cm^2],mass [kg],price,source\n"
+      "HEAVY-CHEAP,2,6,3000,1,9,100,illustrative\nLIGHT-DEAR,2,6,3000,1,3,400,illustrative\n",
+      "motors.csv", "motors");
+  set.catalogs["gearboxes"] = read_catalog(
+      "id,ratio,efficiency,accel_torque [N*m],stop_torque [N*m],input_speed_max [rpm],inertia [kg*cm^2],mass "
+      "[kg],price,source\nG,10,1,100,200,20000,0.1,1,50,illustrative\n",
+      "gearboxes.csv", "gearboxes");
+  set.catalogs["racks"] = read_catalog(
+      "id,module [mm],teeth,helix_angle [deg],force_table [N],mass [kg],price,source\nR,2,25,0,100000,0.4,20,"
+      "illustrative\n",
+      "racks.csv", "racks");
+  const Model model = compile_scenario(slide(), "slide.toml");
+  EXPECT_EQ(default_design_ranking(model, set), PartRanking::price);
+  DesignOptions options;
+  options.top = 2;
+  const DesignResult by_price = design_robot(model, set, options);
+  ASSERT_EQ(by_price.designs.size(), 2u);
+  ASSERT_TRUE(by_price.designs[0].price.has_value());
+  EXPECT_DOUBLE_EQ(*by_price.designs[0].price, 100 + 50 + 20);
+  EXPECT_DOUBLE_EQ(*by_price.designs[1].price, 400 + 50 + 20);
+  options.ranking = PartRanking::mass;
+  const DesignResult by_mass = design_robot(model, set, options);
+  EXPECT_DOUBLE_EQ(by_mass.designs[0].mass_kg, 3 + 1 + 0.4);
+  EXPECT_DOUBLE_EQ(by_mass.designs[1].mass_kg, 9 + 1 + 0.4);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "sizing_fixture.hpp"
@@ -97,7 +98,9 @@ TEST(DriveSearch, CatalogRowsBecomeRatings) {
 // Random small catalogs, the rows around what the slide needs (peak 2.4 N*m, RMS 1.7 N*m at 5:1):
 // the pruned search (the speed prune and the exact screen) returns the same candidates, in the
 // same order with the same margins, as the check of every combination.
-Catalog random_catalog(std::mt19937& rng, const std::string& kind, int rows, double load_scale) {
+// With `masses`, each row gains a mass drawn from it, the second row none (a catalog that lacks some).
+Catalog random_catalog(std::mt19937& rng, const std::string& kind, int rows, double load_scale,
+                       std::mt19937* masses = nullptr) {
   std::uniform_real_distribution<double> u(0.3, 3);
   std::string text;
   if (kind == "motors") {
@@ -120,6 +123,17 @@ Catalog random_catalog(std::mt19937& rng, const std::string& kind, int rows, dou
     for (int i = 0; i < rows; ++i)
       text += "R" + std::to_string(i) + ",2," + std::to_string(18 + 4 * i) + ",0," +
               std::to_string(400 * load_scale * u(rng)) + ",illustrative\n";
+  }
+  if (masses) {
+    // the mass column goes before the source (the last column)
+    std::string out, line;
+    std::istringstream in(text);
+    for (int i = -1; std::getline(in, line); ++i) {
+      const size_t comma = line.rfind(',');
+      const std::string mass = i < 0 ? "mass [kg]" : i == 1 ? "" : std::to_string(0.5 + 10 * u(*masses));
+      out += line.substr(0, comma) + "," + mass + line.substr(comma) + "\n";
+    }
+    text = out;
   }
   return read_catalog(text, kind + ".csv", kind);
 }
@@ -170,6 +184,48 @@ TEST(DriveSearch, PruningNeverDropsAPassingTrain) {
     EXPECT_GT(passing, 5) << (vertical ? "vertical" : "horizontal");
     EXPECT_LT(passing, 12 * 6 * 4 * 3 / 2) << (vertical ? "vertical" : "horizontal");
   }
+}
+
+// Ranked by mass, the pruned search with a top (the motors by their own mass, stopping where a
+// motor's mass plus the lightest gearbox and rack exceeds the top-th train's) returns the lightest
+// trains that pass: those of the exhaustive search sorted here by their summed masses, the trains
+// with a row lacking a mass after them.
+TEST(DriveSearch, MassRankingIsTheLightestPassingTrains) {
+  const testing::SizingCase c = testing::slide();
+  DriveTrainSpec base;
+  base.pinion = PinionRating{"", 0, 0, 0, RackRating{0, 1, 1, 1, 1}};
+  int compared = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    std::mt19937 rng(seed), masses(100 + seed);
+    const Catalog motors = random_catalog(rng, "motors", 14, 1, &masses);
+    const Catalog gearboxes = random_catalog(rng, "gearboxes", 6, 1, &masses);
+    const Catalog racks = random_catalog(rng, "racks", 4, 1, &masses);
+    const auto mass_of = [&](const DriveCandidate& t) -> std::optional<double> {
+      const std::optional<double> m = motors.find(t.motor)->get("mass"), g = gearboxes.find(t.gearbox)->get("mass"),
+                                  r = racks.find(t.pinion)->get("mass");
+      if (!m || !g || !r) return std::nullopt;
+      return *m + *g + *r;
+    };
+    std::vector<DriveCandidate> all =
+        search_drive_trains(c.model, 0, base, motors, gearboxes, &racks, c.envelope, c.plan, c.history, 0, false);
+    std::stable_sort(all.begin(), all.end(), [&](const DriveCandidate& a, const DriveCandidate& b) {
+      const std::optional<double> x = mass_of(a), y = mass_of(b);
+      if (x.has_value() != y.has_value()) return x.has_value();
+      return x && *x < *y;
+    });
+    const std::vector<DriveCandidate> top3 = search_drive_trains(
+        c.model, 0, base, motors, gearboxes, &racks, c.envelope, c.plan, c.history, 3, true, PartRanking::mass);
+    ASSERT_EQ(top3.size(), std::min<size_t>(3, all.size())) << "seed " << seed;
+    for (size_t i = 0; i < top3.size(); ++i) {
+      if (!mass_of(all[i])) break;  // among the incomplete ones the order is by rated torque
+      EXPECT_EQ(top3[i].motor + top3[i].gearbox + top3[i].pinion, all[i].motor + all[i].gearbox + all[i].pinion)
+          << "seed " << seed << " rank " << i + 1;
+      ASSERT_TRUE(top3[i].cost.has_value());
+      EXPECT_DOUBLE_EQ(*top3[i].cost, *mass_of(all[i]));
+    }
+    compared += all.size() > 3 && mass_of(all[2]) ? 1 : 0;
+  }
+  EXPECT_GT(compared, 4);  // most seeds have three complete passing trains to compare
 }
 
 }  // namespace

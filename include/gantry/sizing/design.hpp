@@ -15,6 +15,10 @@ struct DesignOptions {
   SizingRunOptions run;
   bool fastest = false;     // also search the fastest cycle of the design's parts
   double tolerance = 1e-3;  // relative, of the scale factors the searches bisect
+  int top = 5;              // designs listed (at least 1)
+  // what the designs are ranked by; nullopt: by price where every row of every catalog the search
+  // draws guides and drive trains from has a price, else by installed mass
+  std::optional<PartRanking> ranking;
 };
 
 struct Design {
@@ -43,8 +47,9 @@ struct Performance {
 };
 
 struct DesignResult {
-  Model model;                  // the scenario's, the design's parts as bodies
-  std::vector<Design> designs;  // the passing designs, lightest first (one: the settled design)
+  Model model;                              // the scenario's, the design's parts as bodies
+  PartRanking ranking = PartRanking::mass;  // what `designs` are ranked by (mass or price)
+  std::vector<Design> designs;              // the passing designs, best first (the settled design first)
   std::optional<FastestCycle> fastest;
   Performance performance;
   std::vector<std::string> notes;
@@ -71,8 +76,19 @@ std::optional<FastestCycle> fastest_cycle(const Model& named, const CatalogSet& 
 std::optional<double> payload_capacity(const Model& named, const CatalogSet& catalogs, const SizingRunOptions& run,
                                        double tolerance = 1e-3);
 
-// Sizes the scenario from the outside in (size_robot with the parts' masses), then, for the
-// design found, its fastest cycle (when asked) and performance. InputError as size_robot.
+// The ranking gantry design uses by default: price where every row of the catalogs of the kinds it
+// searches (the guides of the axes that choose one, motors, gearboxes, racks) has one, else mass.
+PartRanking default_design_ranking(const Model& model, const CatalogSet& catalogs);
+
+// Sizes the scenario from the outside in (size_robot with the parts' masses, each part the
+// lightest or cheapest that passes), then lists up to `top` passing designs best first, and, for
+// the first, its fastest cycle (when asked) and performance. Design 1 is the settled design: with
+// the parts outboard fixed, each axis takes its best passing guide and drive train, which is the
+// best design whenever lighter parts outboard never make an axis inboard fail (docs/sizing.md).
+// Designs 2 to top are the next combinations, in order of their summed cost, of each axis' best
+// passing guides and drive trains at design 1's loads, each sized again as a whole with its own
+// masses (the encoder and servo drive chosen anew) and kept where it passes.
+// InputError as size_robot.
 DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const DesignOptions& options);
 
 }  // namespace gantry

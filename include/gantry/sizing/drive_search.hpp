@@ -25,8 +25,19 @@ ScrewRating screw_rating(const CatalogRow& row);
 BeltRating belt_rating(const CatalogRow& row);
 GuideRating guide_rating(const CatalogRow& row, bool carriage);
 
+// What a search ranks the passing parts by. smallest: the smallest rating (a guide's C0, a train's
+// motor rated torque), the sizing's default; mass or price: the lightest or cheapest (a catalog
+// column of that name, summed over motor, gearbox and pinion), rows without it ranked after all
+// those with it, by the smallest rating. Ties go to the largest margin.
+enum class PartRanking { smallest, mass, price };
+const char* to_string(PartRanking r);
+
+// the column a ranking sums ("mass", "price"; "" for smallest)
+std::string ranking_column(PartRanking r);
+
 struct DriveCandidate {
   int rank = 0;
+  std::optional<double> cost;          // the ranking's column summed over its rows (nullopt: a row lacks it)
   std::string motor, gearbox, pinion;  // catalog ids ("" for a rotary axis' pinion)
   double margin = 0;                   // the smallest margin of all its checks
   std::string governing;               // the check with that margin ("motor.rms_torque_Nm")
@@ -36,17 +47,20 @@ struct DriveCandidate {
 // Checks every motor x gearbox (x rack, on a linear axis without a screw or belt) combination with
 // the rest of `base` (a screw in base.screw or a belt in base.belt stays fixed;
 // encoder, servo drive, repeatability, inertia limit, rack factors in base.pinion when given) and
-// returns those that pass, best first: the smallest motor (rated torque), then the largest margin.
-// At most `top` of them (all when top <= 0). `prune` passes over the trains that fail for sure
-// unchecked: those too slow for v_max (they fail v_max_reachable) and those the exact screen of
+// returns those that pass, best first by `ranking` (the smallest motor by default, then the largest
+// margin). At most `top` of them (all when top <= 0). `prune` passes over the trains that fail for
+// sure unchecked: those too slow for v_max (they fail v_max_reachable) and those the exact screen of
 // drive_check.hpp rejects (peak or RMS torque, speeds, T2B, T2Not, the rack's force); false checks
 // every combination in full (the same result, slower: the tests compare them). Pruned with
-// top > 0, the motors are tried smallest rated torque first and the search stops before a motor
-// rated above the top-th passing train's: none of its trains could rank among the top.
+// top > 0, the motors are tried in the ranking's order and the search stops before a motor none of
+// whose trains can rank among the top: rated above the top-th passing train's motor (smallest), or
+// whose own mass (price) plus the lightest (cheapest) gearbox and pinion exceeds the top-th passing
+// train's (a train costs at least that much).
 std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const DriveTrainSpec& base,
                                                 const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                 const Envelope& envelope, const CyclePlan& plan,
-                                                const LoadHistory& history, int top, bool prune = true);
+                                                const LoadHistory& history, int top, bool prune = true,
+                                                PartRanking ranking = PartRanking::smallest);
 
 // The combination that comes closest to passing (the largest smallest margin, negative when it
 // fails), to show why a search found none; nullopt when a catalog is empty.

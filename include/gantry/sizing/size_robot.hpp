@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gantry/loads/data.hpp"
@@ -18,11 +19,12 @@ namespace gantry {
 // One line of the bill of materials: a part chosen (or named) for an axis, how many the axis has,
 // and its mass per unit where its catalog row or inline ratings give one.
 struct BomLine {
-  std::string kind;            // "guide", "pinion", "screw", "belt", "gearbox", "motor", "encoder", "servo_drive"
-  std::string id;              // the row's id
-  std::string catalog;         // the catalog's file stem ("carriages", "motors-mine"), "" for inline ratings
-  int quantity = 1;            // carriages or rollers per axis; a drive train's parts once per parallel drive
-  std::optional<double> mass;  // per unit [kg]; nullopt where not given
+  std::string kind;             // "guide", "pinion", "screw", "belt", "gearbox", "motor", "encoder", "servo_drive"
+  std::string id;               // the row's id
+  std::string catalog;          // the catalog's file stem ("carriages", "motors-mine"), "" for inline ratings
+  int quantity = 1;             // carriages or rollers per axis; a drive train's parts once per parallel drive
+  std::optional<double> mass;   // per unit [kg]; nullopt where not given
+  std::optional<double> price;  // per unit, the catalogs' `price` column; nullopt where not given
 };
 
 struct AxisSizing {
@@ -33,8 +35,11 @@ struct AxisSizing {
   std::string guide;      // the guide rating's id, "" for an axis without rollers
   std::vector<ComponentVerdict> components;
   std::vector<DriveCandidate> candidates;  // the drive-train search's, best first (empty when all named)
-  std::vector<std::string> notes;          // how each component was chosen
-  std::vector<BomLine> bom;                // the parts chosen, in the order of the components
+  // the guide rows that pass, best first by the ranking (the chosen one first; at most `top`;
+  // empty when the guide is named), with their ranking's column per unit (nullopt: not given)
+  std::vector<std::pair<std::string, std::optional<double>>> guide_candidates;
+  std::vector<std::string> notes;  // how each component was chosen
+  std::vector<BomLine> bom;        // the parts chosen, in the order of the components
 };
 
 struct RobotSizing {
@@ -54,7 +59,8 @@ struct RobotSizing {
 using SizingResult = RobotSizing;
 
 struct SizingOptions {
-  int top = 5;  // candidates listed per axis (all when <= 0)
+  int top = 5;                                  // candidates listed per axis (all when <= 0)
+  PartRanking ranking = PartRanking::smallest;  // how the guide and the drive train are chosen
 };
 
 // The cycle used when a scenario describes none: every axis from the start of its range to its end
