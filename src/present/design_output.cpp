@@ -70,6 +70,24 @@ json design_json(const Model& model, const DesignResult& d) {
     fastest = {
         {"cycle_time_s", f.cycle_time}, {"picks_per_minute", 60 / f.cycle_time}, {"moves", moves}, {"limits", limits}};
   }
+  json scaling = nullptr;
+  if (d.scaling) {
+    const CycleScaling& c = *d.scaling;
+    json moves = json::array();
+    for (size_t m = 0; m < c.v_max.size(); ++m) {
+      json v = json::object(), a = json::object();
+      for (size_t k = 0; k < model.axes.size(); ++k)
+        v[model.axes[k].name] = c.v_max[m][k], a[model.axes[k].name] = c.a_max[m][k];
+      moves.push_back({{"v_max", v}, {"a_max", a}});
+    }
+    scaling = {{"required_s", c.required},
+               {"feasible", c.feasible},
+               {"cycle_time_s", c.cycle_time},
+               {"at_limits_s", c.at_limits},
+               {"acceleration_fraction", c.fraction},
+               {"moves", moves},
+               {"reason", c.reason.empty() ? json(nullptr) : json(c.reason)}};
+  }
   json axes = json::object();
   for (size_t k = 0; k < model.axes.size(); ++k)
     axes[model.axes[k].name] = {{"v_max_reachable", d.performance.v_max_reachable[k]},
@@ -85,13 +103,32 @@ json design_json(const Model& model, const DesignResult& d) {
 std::string design_table(const Model& model, const DesignResult& d) {
   std::string s = fmt::format("{} design{}, ranked by {}\n", d.designs.size(), d.designs.size() == 1 ? "" : "s",
                               to_string(d.ranking));
+  if (d.scaling)
+    s += d.scaling->feasible
+             ? fmt::format(
+                   "sized on the cycle scaled to the required {:.4g} s: accelerations at {:.4g} of the axes' "
+                   "(the least that meet it), {:.4g} s at their own limits\n",
+                   d.scaling->required, d.scaling->fraction, d.scaling->at_limits)
+             : fmt::format("the required cycle time of {:.4g} s cannot be met: {}\n", d.scaling->required,
+                           d.scaling->reason);
   for (const Design& x : d.designs) {
     s += fmt::format("\ndesign {}: {}, {} kg of parts{}{}, cycle {:.3f} s ({:.4g} picks a minute)\n", x.rank,
                      x.sizing.pass ? "PASS" : "FAIL", plain_decimal(x.mass_kg, 2),
                      x.mass_complete ? "" : " (some parts without a mass)",
                      x.price ? ", price " + plain_decimal(*x.price, 2) : "", x.sizing.cycle_time,
                      60 / x.sizing.cycle_time);
-    s += format_sizing(model, x.sizing, Format::table);
+    if (x.rank == 1) {
+      s += format_sizing(model, x.sizing, Format::table);
+      continue;
+    }
+    // the others in brief: what each axis takes and what governs it
+    for (const AxisSizing& a : x.sizing.axes) {
+      std::string parts;
+      for (const BomLine& l : a.bom)
+        parts += fmt::format("{}{} {} x{}", parts.empty() ? "" : ", ", l.kind, l.id, l.quantity);
+      s += fmt::format("  axis {}: {}; governed by {} (margin {:+.1f} %)\n", model.axes[a.axis].name, parts,
+                       a.governing, 100 * a.margin);
+    }
   }
   s += "\nperformance:\n";
   s += d.performance.payload_capacity

@@ -233,6 +233,78 @@ std::optional<double> payload_capacity(const Model& named, const CatalogSet& cat
   return f ? std::optional<double>(*f * payload) : std::optional<double>(0.0);
 }
 
+Model with_acceleration_fraction(const Model& model, double fraction) {
+  Model m = model;
+  for (size_t k = 0; k < m.axes.size(); ++k) {
+    Axis& a = m.axes[k];
+    a.a_max *= fraction, a.d_max *= fraction;
+    if (m.cycle)
+      for (CycleMove& mv : m.cycle->moves)
+        if (mv.a_max[k] > 0) mv.a_max[k] = std::min(mv.a_max[k], a.a_max);
+  }
+  return m;
+}
+
+namespace {
+
+double cycle_time_of(const Model& m) { return plan_cycle(m, m.cycle ? *m.cycle : full_stroke_cycle(m)).duration; }
+
+// the axes that take the longest at their own limits in each move, as "X (moves 1, 3)"
+std::string governing_axes(const Model& m) {
+  const Cycle c = m.cycle ? *m.cycle : full_stroke_cycle(m);
+  const CyclePlan plan = plan_cycle(m, c);
+  std::vector<std::string> per_axis(m.axes.size());
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const CycleStep& st = plan.steps[i];
+    size_t slowest = 0;
+    for (size_t k = 1; k < st.profile.size(); ++k)
+      if (st.profile[k].duration() > st.profile[slowest].duration()) slowest = k;
+    if (st.move_time > 0) per_axis[slowest] += (per_axis[slowest].empty() ? "" : ", ") + std::to_string(i + 1);
+  }
+  std::string s;
+  for (size_t k = 0; k < per_axis.size(); ++k)
+    if (!per_axis[k].empty()) s += (s.empty() ? "" : "; ") + m.axes[k].name + " sets moves " + per_axis[k];
+  return s;
+}
+
+}  // namespace
+
+CycleScaling scale_to_cycle_time(const Model& model, double required) {
+  CycleScaling out;
+  out.required = required;
+  out.at_limits = cycle_time_of(model);
+  const auto time_at = [&](double f) { return cycle_time_of(with_acceleration_fraction(model, f)); };
+  double hi = 1;  // passes: the cycle at hi takes at most `required`
+  if (out.at_limits > required * (1 + 1e-12)) {
+    out.reason =
+        fmt::format("at every axis' own v_max and a_max the cycle takes {:.4g} s, over the required {:.4g} s ({})",
+                    out.at_limits, required, governing_axes(model));
+    out.fraction = 1, out.cycle_time = out.at_limits;
+  } else {
+    double lo = 1;
+    while (time_at(lo) <= required && lo > 1e-6) hi = lo, lo /= 2;
+    while (hi - lo > 1e-9 * hi) {
+      const double mid = 0.5 * (lo + hi);
+      (time_at(mid) <= required ? hi : lo) = mid;
+    }
+    out.feasible = true;
+    out.fraction = hi;
+    out.cycle_time = time_at(hi);
+  }
+  const Model m = with_acceleration_fraction(model, out.fraction);
+  const Cycle c = m.cycle ? *m.cycle : full_stroke_cycle(m);
+  const size_t n = m.axes.size();
+  for (const CycleMove& mv : c.moves) {
+    std::vector<double> v(n), a(n);
+    for (size_t k = 0; k < n; ++k) {
+      v[k] = mv.v_max[k] > 0 ? mv.v_max[k] : m.axes[k].v_max;
+      a[k] = mv.a_max[k] > 0 ? mv.a_max[k] : m.axes[k].a_max;
+    }
+    out.v_max.push_back(v), out.a_max.push_back(a);
+  }
+  return out;
+}
+
 PartRanking default_design_ranking(const Model& model, const CatalogSet& catalogs) {
   std::vector<std::string> kinds = {"motors", "gearboxes"};
   for (const Axis& a : model.axes) {
@@ -412,11 +484,27 @@ DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const 
   SizingRunOptions run = options.run;
   run.sizing.ranking = out.ranking;
   run.sizing.top = std::max(run.sizing.top, options.top);
-  SizedRobot sized = size_robot(model, catalogs, run);
+  // the cycle a required time asks, with the least accelerations: the design is sized on it
+  Model scaled = model;
+  if (options.scale_cycle && model.requirements && model.requirements->cycle_time > 0) {
+    out.scaling = scale_to_cycle_time(model, model.requirements->cycle_time);
+    if (out.scaling->feasible) {
+      scaled = with_acceleration_fraction(model, out.scaling->fraction);
+      out.notes.push_back(fmt::format(
+          "the cycle is scaled to the required {:.4g} s: every axis at {:.4g} of its a_max and d_max (the speeds at "
+          "their limits), {:.4g} s at the axes' own limits",
+          out.scaling->required, out.scaling->fraction, out.scaling->at_limits));
+    } else {
+      out.notes.push_back("the required cycle time cannot be met: " + out.scaling->reason +
+                          "; the design is sized on the scenario's cycle");
+    }
+  }
+  const Model& model_in = scaled;
+  SizedRobot sized = size_robot(model_in, catalogs, run);
   out.model = sized.model;
   out.designs.push_back(design_of(sized.sizing));
   if (options.top > 1 && sized.sizing.pass)
-    alternative_designs(model, catalogs, run, sized.sizing, out.ranking, options.top, out.designs, out.notes);
+    alternative_designs(model_in, catalogs, run, sized.sizing, out.ranking, options.top, out.designs, out.notes);
   std::stable_sort(out.designs.begin(), out.designs.end(),
                    [&](const Design& a, const Design& b) { return better(a, b, out.ranking); });
   for (size_t i = 0; i < out.designs.size(); ++i) out.designs[i].rank = static_cast<int>(i) + 1;
@@ -425,10 +513,10 @@ DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const 
     // the performance is the best design's, on its own parts' bodies
     out.notes.push_back(
         "the outside-in sizing's design is not the best: a combination with other parts outboard ranks first");
-    sized = size_robot(with_named_parts(model, out.designs.front().sizing), catalogs, run);
+    sized = size_robot(with_named_parts(model_in, out.designs.front().sizing), catalogs, run);
     out.model = sized.model;
   }
-  const Model named = with_named_parts(model, sized.sizing);
+  const Model named = with_named_parts(model_in, sized.sizing);
   const size_t n = model.axes.size();
   out.performance.v_max_reachable.assign(n, 0.0);
   out.performance.a_max_reachable.assign(n, 0.0);
@@ -446,7 +534,7 @@ DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const 
       return passes(m, catalogs, options.run);
     };
     const std::optional<double> f = largest_passing(ok, options.tolerance, 1.0 / 64, 64);
-    out.performance.a_max_reachable[k] = f ? *f * model.axes[k].a_max : 0.0;
+    out.performance.a_max_reachable[k] = f ? *f * model_in.axes[k].a_max : 0.0;
   }
   out.performance.payload_capacity = payload_capacity(named, catalogs, options.run, options.tolerance);
   if (options.fastest) out.fastest = fastest_cycle(named, catalogs, options.run, options.tolerance);

@@ -141,6 +141,32 @@ TEST(Design, NamedPartsKeepTheChoices) {
   EXPECT_TRUE(again.axes[0].candidates.empty());  // nothing searched
 }
 
+// A required cycle met with the least acceleration: the slide's full-stroke cycle (out 1 m and back,
+// v_max 0.5 m/s) in 5 s takes 2.5 s a move, t = d / v + v / a, so a = v^2 / (v t - d) = 1 m/s^2,
+// half the axis' 2 m/s^2; at its own limits the cycle takes 2 (1 / 0.5 + 0.5 / 2) = 4.5 s, so 4 s
+// cannot be met and the axis is named.
+TEST(Design, RequiredCycleTimeAtTheLeastAcceleration) {
+  const Model model = compile_scenario(slide(), "slide.toml");
+  const CycleScaling s = scale_to_cycle_time(model, 5);
+  EXPECT_TRUE(s.feasible);
+  EXPECT_NEAR(s.fraction, 0.5, 1e-8);
+  EXPECT_NEAR(s.cycle_time, 5, 1e-8);
+  EXPECT_NEAR(s.at_limits, 4.5, 1e-12);
+  ASSERT_EQ(s.a_max.size(), 2u);
+  EXPECT_NEAR(s.a_max[0][0], 1, 1e-8);
+  EXPECT_DOUBLE_EQ(s.v_max[1][0], 0.5);
+  const CycleScaling no = scale_to_cycle_time(model, 4);
+  EXPECT_FALSE(no.feasible);
+  EXPECT_NE(no.reason.find("X sets moves 1, 2"), std::string::npos) << no.reason;
+  // gantry design sizes on the scaled cycle: it takes the required time
+  const CatalogSet set = catalogs(3, 3000, 1e6);
+  const Model required = compile_scenario(slide() + "[requirements]\ncycle_time = \"5 s\"\n", "slide.toml");
+  const DesignResult d = design_robot(required, set, DesignOptions{});
+  ASSERT_TRUE(d.scaling.has_value());
+  EXPECT_NEAR(d.designs.front().sizing.cycle_time, 5, 1e-6);
+  EXPECT_TRUE(d.designs.front().sizing.pass);
+}
+
 // Ranked by mass, the designs are the lightest passing ones: against every motor x gearbox named in
 // turn and sized on its own (the parts' masses riding on the slide), sorted here by the masses of
 // their rows. The motors' own masses change what they must drive, so a motor can pass the search

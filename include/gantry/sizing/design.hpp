@@ -19,6 +19,7 @@ struct DesignOptions {
   // what the designs are ranked by; nullopt: by price where every row of every catalog the search
   // draws guides and drive trains from has a price, else by installed mass
   std::optional<PartRanking> ranking;
+  bool scale_cycle = true;  // with [requirements] cycle_time, size on the cycle scaled to meet it
 };
 
 struct Design {
@@ -40,6 +41,27 @@ struct FastestCycle {
   std::vector<double> limit_margin;               // per axis: that check's margin at the fastest cycle
 };
 
+// A required cycle time met with the least accelerations: every axis' a_max and d_max (and a
+// move's own a_max, which stays a cap) taken at one fraction of the axis' own, the speeds at the
+// axes' limits, the smallest fraction whose cycle takes at most the required time. For one move of
+// an axis, the time-optimal profile at a lowered acceleration is the profile of that duration with
+// the least peak acceleration (cruising as fast as allowed needs the least acceleration), so the
+// peak inertial torques are the least that any common fraction of the axes' limits gives.
+struct CycleScaling {
+  double required = 0;                            // [s]
+  bool feasible = false;                          // false: even at every axis' own limits the cycle is longer
+  double fraction = 1;                            // of the axes' accelerations the cycle runs at
+  double cycle_time = 0;                          // at that fraction [s]
+  double at_limits = 0;                           // the cycle time at the axes' own limits [s]
+  std::vector<std::vector<double>> v_max, a_max;  // per move, per axis: the limits the move runs at (SI)
+  std::string reason;                             // where not feasible: which axes set the moves at their limits
+};
+
+// The scaling of the model's cycle (its own, or the full-stroke one) to `required` seconds.
+CycleScaling scale_to_cycle_time(const Model& model, double required);
+// The model with every axis' accelerations at `fraction` of its own (moves' own a_max capped).
+Model with_acceleration_fraction(const Model& model, double fraction);
+
 struct Performance {
   std::optional<double> payload_capacity;  // [kg]: the largest payload (at its centres of mass) that passes
   std::vector<double> v_max_reachable;     // per axis: the train's top speed [m/s or rad/s]
@@ -49,6 +71,7 @@ struct Performance {
 struct DesignResult {
   Model model;                              // the scenario's, the design's parts as bodies
   PartRanking ranking = PartRanking::mass;  // what `designs` are ranked by (mass or price)
+  std::optional<CycleScaling> scaling;      // with [requirements] cycle_time: the cycle sized on
   std::vector<Design> designs;              // the passing designs, best first (the settled design first)
   std::optional<FastestCycle> fastest;
   Performance performance;
