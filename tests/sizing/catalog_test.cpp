@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -183,16 +184,22 @@ Catalog shipped(const std::string& kind) {
 // The same rows transcribed from a second document of the maker (tests/data/catalog_crosscheck):
 // where the two documents print a value both, the transcriptions agree.
 
-// IKO's older general catalog (Capilube cam followers, F-18/F-19) prints the same CF..WBUUR/SG
-// ratings as the C-Lube catalog, whose OCR copy the shipped rows come from
-TEST(CatalogCrossCheck, IkoCamFollowersAgreeWithTheOlderGeneralCatalog) {
-  const Catalog other = crosscheck("cam_followers-iko-general.csv"), ours = shipped("cam_followers");
-  ASSERT_EQ(other.rows.size(), 5u);
+// every row of the second document has a shipped row of its id with the same values in `cols`
+void expect_same_values(const std::string& file, const std::string& kind, std::size_t rows,
+                        std::initializer_list<const char*> cols) {
+  const Catalog other = crosscheck(file), ours = shipped(kind);
+  ASSERT_EQ(other.rows.size(), rows);
   for (const CatalogRow& o : other.rows) {
     SCOPED_TRACE(o.id);
     const CatalogRow& s = shipped_row(ours, o.id);
-    for (const char* col : {"outer_diameter", "C", "C0", "fr_max"}) EXPECT_DOUBLE_EQ(*s.get(col), *o.get(col)) << col;
+    for (const char* col : cols) EXPECT_DOUBLE_EQ(*s.get(col), *o.get(col)) << col;
   }
+}
+
+// IKO's older general catalog (Capilube cam followers, F-18/F-19) prints the same CF..WBUUR/SG
+// ratings as the C-Lube catalog, whose OCR copy the shipped rows come from
+TEST(CatalogCrossCheck, IkoCamFollowersAgreeWithTheOlderGeneralCatalog) {
+  expect_same_values("cam_followers-iko-general.csv", "cam_followers", 5, {"outer_diameter", "C", "C0", "fr_max"});
 }
 
 // THK's LM Guide catalog 511RU (A1-185) and the English General Catalog (B-63) print the same
@@ -230,26 +237,22 @@ TEST(CatalogCrossCheck, IkoMhRatingsAgreeWithTheOlderGeneralCatalog) {
 // Yaskawa prints the SGMSH ratings in the Sigma II User's Manual (8-15, the shipped rows) and
 // again in the SGMxH/SGDH User's Manual (Table 8.6): the same numbers
 TEST(CatalogCrossCheck, YaskawaSgmshAgreesWithTheSgdhManual) {
-  const Catalog other = crosscheck("motors-yaskawa-sgdh.csv"), ours = shipped("motors");
-  ASSERT_EQ(other.rows.size(), 6u);
-  for (const CatalogRow& o : other.rows) {
-    SCOPED_TRACE(o.id);
-    const CatalogRow& s = shipped_row(ours, o.id);
-    for (const char* col : {"rated_torque", "peak_torque", "max_speed", "inertia", "torque_constant", "rated_speed"})
-      EXPECT_DOUBLE_EQ(*s.get(col), *o.get(col)) << col;
-  }
+  expect_same_values("motors-yaskawa-sgdh.csv", "motors", 6,
+                     {"rated_torque", "peak_torque", "max_speed", "inertia", "torque_constant", "rated_speed"});
+}
+
+// Mitsubishi Electric prints the HG-KN specifications on its global site (the shipped rows) and on
+// its US site: the same numbers. Both are web pages of the maker, so the check catches slips of the
+// transcription, not the maker's.
+TEST(CatalogCrossCheck, MitsubishiHgKnAgreesWithTheUsSite) {
+  expect_same_values("motors-mitsubishi-us.csv", "motors", 4,
+                     {"rated_torque", "peak_torque", "max_speed", "inertia", "rated_speed"});
 }
 
 // TG Drives publishes its TGZ manual in Czech and English (the shipped rows): each single-axis
 // amplifier's continuous ("Trvalý proud na jednu osu") and peak currents are the same in both
 TEST(CatalogCrossCheck, TgDrivesCurrentsAgreeWithTheCzechManual) {
-  const Catalog other = crosscheck("servo_drives-tg-czech.csv"), ours = shipped("servo_drives");
-  ASSERT_EQ(other.rows.size(), 7u);
-  for (const CatalogRow& o : other.rows) {
-    SCOPED_TRACE(o.id);
-    const CatalogRow& s = shipped_row(ours, o.id);
-    for (const char* col : {"continuous_current", "peak_current"}) EXPECT_DOUBLE_EQ(*s.get(col), *o.get(col)) << col;
-  }
+  expect_same_values("servo_drives-tg-czech.csv", "servo_drives", 7, {"continuous_current", "peak_current"});
 }
 
 // ATLANTA's overview of its straight racks prints, per rack class and module, the largest feed
