@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -183,6 +184,19 @@ double parse_rate(const std::string& text, const char* command) {
   return rate;
 }
 
+// a length option ("100 mm"), > 0
+double parse_length(const std::string& text, const char* flag, const char* command) {
+  double v = 0;
+  try {
+    v = gantry::parse_quantity_as(text, gantry::dim::length);
+  } catch (const std::invalid_argument& e) {
+    throw gantry::InputError({command, 0, 0}, fmt::format("{} {}: {}", flag, text, e.what()));
+  }
+  if (!(v > 0) || !std::isfinite(v))
+    throw gantry::InputError({command, 0, 0}, fmt::format("{} {}: expected a length above 0", flag, text));
+  return v;
+}
+
 struct CycleCliOptions {
   std::string file, output, format, rate = "1 kHz", catalog, bounds;  // format: "" is csv, or table with --summary
   bool summary = false;
@@ -282,8 +296,9 @@ int run_size(const SizeCliOptions& o) {
 }
 
 struct DesignCliOptions {
-  std::string file, output, format = "table", catalog, rate = "1 kHz", part_masses = "on", rank;
-  int top = 5;
+  std::string file, output, format = "table", catalog, rate = "1 kHz", part_masses = "on", rank,
+                            payload_offset = "100 mm";
+  int top = 5, payload_map = 0;
   bool fastest = false;
 };
 
@@ -298,6 +313,8 @@ int run_design(const DesignCliOptions& o) {
   options.run.part_masses = o.part_masses == "on";
   options.fastest = o.fastest;
   if (!o.rank.empty()) options.ranking = o.rank == "price" ? gantry::PartRanking::price : gantry::PartRanking::mass;
+  options.payload_map = o.payload_map;
+  options.payload_offset = parse_length(o.payload_offset, "--payload-offset", "gantry design");
   gantry::DesignResult design = gantry::design_robot(model, catalogs, options);
   emit(gantry::format_design(design.model, design, format_of(o.format)), o.output);
   print_warnings(diag.warnings);
@@ -373,8 +390,9 @@ int run_scheme(const SchemeCliOptions& o) {
 }
 
 struct ReportCliOptions {
-  std::string file, output, catalog, rate = "200 Hz", part_masses = "on";
+  std::string file, output, catalog, rate = "200 Hz", part_masses = "on", payload_offset = "100 mm";
   bool pdf = false;
+  int payload_map = 0;
 };
 
 // the shell's quoting of one argument
@@ -415,6 +433,8 @@ int run_report(const ReportCliOptions& o) {
   ro.input_warnings = gantry::counted_once(diag.warnings);
   ro.rate_Hz = parse_rate(o.rate, "gantry report");
   ro.part_masses = o.part_masses == "on";
+  ro.payload_map = o.payload_map;
+  ro.payload_offset = parse_length(o.payload_offset, "--payload-offset", "gantry report");
   if (std::filesystem::path(o.output).extension() != ".html")
     throw gantry::InputError({"gantry report", 0, 0}, fmt::format("-o {}: expected an .html file", o.output));
   gantry::write_file_atomically(o.output, gantry::report_html(model, catalogs, ro));
@@ -540,6 +560,12 @@ int main(int argc, char** argv) {
                    "Also find the shortest cycle the design's parts pass, and what limits each axis");
   design->add_option("--top", dso.top, "Designs listed (default 5, 0: all)")->check(CLI::Range(0, 1000000));
   design
+      ->add_option("--payload-map", dso.payload_map,
+                   "N > 1: the payload capacity over an N x N grid of centre-of-mass offsets in X and Y")
+      ->check(CLI::Range(0, 25));
+  design->add_option("--payload-offset", dso.payload_offset,
+                     "Half width of the payload map's grid, a length (default 100 mm)");
+  design
       ->add_option("--rank", dso.rank,
                    "mass or price: what the designs are ranked by (default: price where every catalog row "
                    "searched has one, else mass)")
@@ -584,6 +610,12 @@ int main(int argc, char** argv) {
   report->add_flag("--pdf", ro.pdf, "Also print it to a .pdf beside it (needs Debian's chromium)");
   report->add_option("--catalog", ro.catalog, "Directory of catalog CSV files for the sizing, as for gantry size");
   report->add_option("--rate", ro.rate, "Sampling rate of the cycle's plots (default 200 Hz)");
+  report
+      ->add_option("--payload-map", ro.payload_map,
+                   "N > 1: a performance section with the payload capacity over an N x N grid of centre-of-mass "
+                   "offsets, as for gantry design")
+      ->check(CLI::Range(0, 25));
+  report->add_option("--payload-offset", ro.payload_offset, "Half width of the payload map's grid (default 100 mm)");
   report->add_option("--part-masses", ro.part_masses, "on (default) or off, as for gantry size")
       ->check(CLI::IsMember({"on", "off"}));
 

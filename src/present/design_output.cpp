@@ -91,10 +91,22 @@ json design_json(const Model& model, const DesignResult& d) {
   json axes = json::object();
   for (size_t k = 0; k < model.axes.size(); ++k)
     axes[model.axes[k].name] = {{"v_max_reachable", d.performance.v_max_reachable[k]},
-                                {"a_max_reachable", d.performance.a_max_reachable[k]}};
+                                {"a_max_reachable", d.performance.a_max_reachable[k]},
+                                {"a_max_reachable_payload_off", d.performance.a_max_reachable_empty[k]}};
+  json map = nullptr;
+  if (const std::optional<PayloadMap>& pm = d.performance.payload_map) {
+    json rows = json::array();
+    for (const auto& row : pm->capacity) {
+      json r = json::array();
+      for (const std::optional<double>& c : row) r.push_back(c ? json(*c) : json(nullptr));
+      rows.push_back(r);
+    }
+    map = {{"dx_m", pm->dx}, {"dy_m", pm->dy}, {"capacity_kg", rows}};
+  }
   const json performance = {
       {"payload_capacity_kg", d.performance.payload_capacity ? json(*d.performance.payload_capacity) : json(nullptr)},
-      {"axes", axes}};
+      {"axes", axes},
+      {"payload_map", map}};
   return {{"scenario", model.name}, {"requirements", req}, {"ranked_by", to_string(d.ranking)},
           {"designs", designs},     {"fastest", fastest},  {"performance", performance},
           {"notes", d.notes}};
@@ -136,9 +148,20 @@ std::string design_table(const Model& model, const DesignResult& d) {
                          plain_decimal(*d.performance.payload_capacity, 2))
            : std::string("  payload capacity: the scenario has no payload body\n");
   for (size_t k = 0; k < model.axes.size(); ++k)
-    s += fmt::format("  {}: v_max reachable {}, a_max reachable {}\n", model.axes[k].name,
+    s += fmt::format("  {}: v_max reachable {}, a_max reachable {} (payload off {})\n", model.axes[k].name,
                      plain_decimal(d.performance.v_max_reachable[k], 4),
-                     plain_decimal(d.performance.a_max_reachable[k], 4));
+                     plain_decimal(d.performance.a_max_reachable[k], 4),
+                     plain_decimal(d.performance.a_max_reachable_empty[k], 4));
+  if (const std::optional<PayloadMap>& pm = d.performance.payload_map) {
+    s += "  payload capacity [kg] over the payload's centre-of-mass offset (rows dy, columns dx, mm):\n        ";
+    for (const double dx : pm->dx) s += fmt::format("{:>9}", plain_decimal(dx * 1e3, 1));
+    s += "\n";
+    for (size_t i = 0; i < pm->dy.size(); ++i) {
+      s += fmt::format("  {:>6}", plain_decimal(pm->dy[i] * 1e3, 1));
+      for (const std::optional<double>& c : pm->capacity[i]) s += fmt::format("{:>9}", c ? plain_decimal(*c, 1) : "-");
+      s += "\n";
+    }
+  }
   if (d.fastest) {
     const FastestCycle& f = *d.fastest;
     s += fmt::format("\nfastest cycle: {:.3f} s ({:.4g} picks a minute)\n", f.cycle_time, 60 / f.cycle_time);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -175,6 +176,54 @@ std::string range_chart_svg(const std::string& title, const std::string& unit, c
     PLFLT zx[2] = {0, 0}, zy[2] = {0, static_cast<PLFLT>(n)};
     plcol0(5);
     plline(2, zx, zy);
+  });
+}
+
+std::string grid_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                           const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<std::vector<std::optional<double>>>& values) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& row : values)
+    for (const std::optional<double>& v : row)
+      if (v) lo = std::min(lo, *v), hi = std::max(hi, *v);
+  // each cell spans halfway to its neighbours
+  const auto edges = [](const std::vector<double>& c) {
+    std::vector<double> e(c.size() + 1);
+    if (c.empty()) return e;
+    const double half = c.size() > 1 ? 0.5 * (c[1] - c[0]) : 0.5;
+    e.front() = c.front() - half;
+    for (size_t i = 1; i < c.size(); ++i) e[i] = 0.5 * (c[i - 1] + c[i]);
+    e.back() = c.back() + (c.size() > 1 ? 0.5 * (c.back() - c[c.size() - 2]) : 0.5);
+    return e;
+  };
+  const std::vector<double> ex = edges(x), ey = edges(y);
+  return plot(560, 460, [&] {
+    plcol0(1);
+    plschr(0, 0.8);
+    pladv(0);
+    plvpor(0.14, 0.94, 0.12, 0.90);
+    plwind(ex.front(), ex.back(), ey.front(), ey.back());
+    // the least value red, the largest green: where the payload's centre may sit
+    PLFLT pos[2] = {0, 1}, r[2] = {0.84, 0.17}, g[2] = {0.15, 0.63}, b[2] = {0.16, 0.17};
+    plscmap1n(64);
+    plscmap1l(1, 2, pos, r, g, b, nullptr);
+    for (size_t j = 0; j < y.size() && j < values.size(); ++j)
+      for (size_t i = 0; i < x.size() && i < values[j].size(); ++i) {
+        PLFLT xs[4] = {ex[i], ex[i + 1], ex[i + 1], ex[i]}, ys[4] = {ey[j], ey[j], ey[j + 1], ey[j + 1]};
+        const std::optional<double>& v = values[j][i];
+        if (v)
+          plcol1(hi > lo ? (*v - lo) / (hi - lo) : 1.0);
+        else
+          plcol0(12);
+        plfill(4, xs, ys);
+        plcol0(1);
+        const std::string text = v ? fmt::format("{:.1f}", *v) : "-";
+        plptex(x[i], y[j], 1, 0, 0.5, text.c_str());
+      }
+    plcol0(1);
+    // one tick at each cell's centre
+    plbox("bcnst", x.size() > 1 ? x[1] - x[0] : 0, 1, "bcnstv", y.size() > 1 ? y[1] - y[0] : 0, 1);
+    pllab(x_label.c_str(), y_label.c_str(), title.c_str());
   });
 }
 

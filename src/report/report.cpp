@@ -318,6 +318,31 @@ std::string summary_section(const Model& m, const RobotSizing& r) {
   return s;
 }
 
+// The payload the design carries: at its nominal centre of mass and over a grid of its offsets,
+// the parts fixed (payload_map of gantry/sizing/design.hpp).
+std::string performance_section(const Model& with_parts, const RobotSizing& r, const CatalogSet& catalogs,
+                                const ReportOptions& o) {
+  SizingRunOptions run;
+  run.rate = o.rate_Hz;
+  run.part_masses = false;  // the parts are bodies of with_parts already
+  const Model named = with_named_parts(with_parts, r);
+  const std::optional<double> nominal = payload_capacity(named, catalogs, run);
+  if (!nominal) return "<h2>Performance</h2>\n<p class=\"note\">The scenario has no payload body.</p>\n";
+  const PayloadMap map = payload_map(named, catalogs, run, o.payload_map, o.payload_offset, 1e-3);
+  std::vector<double> dx, dy;
+  for (const double v : map.dx) dx.push_back(v * 1e3);
+  for (const double v : map.dy) dy.push_back(v * 1e3);
+  std::string s = fmt::format(
+      "<h2>Performance</h2>\n<p>Payload capacity {:.1f} kg at the payload's centre of mass: the largest payload "
+      "(every payload body's mass scaled alike) for which every check of the parts below still passes. Over the "
+      "offset of its centre of mass in X and Y:</p>\n",
+      *nominal);
+  s += "<figure>" +
+       grid_chart_svg("Payload capacity [kg]", "centre-of-mass offset dx [mm]", "dy [mm]", dx, dy, map.capacity) +
+       "</figure>\n";
+  return s;
+}
+
 constexpr const char* kFormulas = R"(<h2>Formulas used</h2>
 <table>
 <tr><th class="t">what</th><th class="t">formula</th><th class="t">source</th></tr>
@@ -379,6 +404,7 @@ std::string report_html(const Model& scenario, const CatalogSet& catalogs, const
     page += "</ul>\n";
   }
   page += summary_section(with_parts, sizing);
+  if (options.payload_map > 1) page += performance_section(with_parts, sized.sizing, catalogs, options);
   page += input_section(model);
   page += scheme_section(model, state, data);
   page += loads_section(model, state, data);

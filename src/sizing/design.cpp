@@ -215,6 +215,27 @@ std::optional<FastestCycle> fastest_cycle(const Model& named, const CatalogSet& 
   return out;
 }
 
+PayloadMap payload_map(const Model& named, const CatalogSet& catalogs, const SizingRunOptions& run, int n,
+                       double offset, double tolerance) {
+  PayloadMap out;
+  for (int i = 0; i < n; ++i) {
+    const double t = n > 1 ? -offset + 2 * offset * i / (n - 1) : 0.0;
+    out.dx.push_back(t), out.dy.push_back(t);
+  }
+  for (const double dy : out.dy) {
+    std::vector<std::optional<double>> row;
+    for (const double dx : out.dx) {
+      Model m = named;
+      for (Body& b : m.bodies)
+        if (b.payload) b.com += Vector3(dx, dy, 0);
+      finalize_model(m);
+      row.push_back(payload_capacity(m, catalogs, run, tolerance));
+    }
+    out.capacity.push_back(std::move(row));
+  }
+  return out;
+}
+
 std::optional<double> payload_capacity(const Model& named, const CatalogSet& catalogs, const SizingRunOptions& run,
                                        double tolerance) {
   const Model base = for_search(named);
@@ -516,28 +537,47 @@ DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const 
     sized = size_robot(with_named_parts(model_in, out.designs.front().sizing), catalogs, run);
     out.model = sized.model;
   }
-  const Model named = with_named_parts(model_in, sized.sizing);
+  // the searches with the parts fixed run on the model with the parts as bodies, their masses not
+  // fed back again: one pass a sizing instead of two, the same loads
+  const Model named = with_named_parts(sized.model, sized.sizing);
+  SizingRunOptions fixed = options.run;
+  fixed.part_masses = false;
+  fixed.envelope.tolerance = std::max(fixed.envelope.tolerance, 0.1 * options.tolerance);
   const size_t n = model.axes.size();
   out.performance.v_max_reachable.assign(n, 0.0);
   out.performance.a_max_reachable.assign(n, 0.0);
   for (const AxisSizing& a : sized.sizing.axes)
     out.performance.v_max_reachable[static_cast<size_t>(a.axis)] = top_speed(a);
-  // each axis' acceleration alone raised until a check fails, the others as the scenario has them
+  // each axis' acceleration alone raised until a check fails, the others as the scenario has them,
+  // with the payload and without it (its bodies' masses a billionth)
   const Model base = for_search(named);
-  for (size_t k = 0; k < n; ++k) {
+  Model empty = base;
+  for (Body& b : empty.bodies)
+    if (b.payload) b.mass *= 1e-9, b.inertia *= 1e-9;
+  finalize_model(empty);
+  const auto reachable = [&](const Model& from, size_t k) {
     const auto ok = [&](double f) {
-      Model m = base;
+      Model m = from;
       m.axes[k].a_max *= f, m.axes[k].d_max *= f;
       if (m.cycle)
         for (CycleMove& mv : m.cycle->moves)
           if (mv.a_max[k] > 0) mv.a_max[k] *= f;
-      return passes(m, catalogs, options.run);
+      return passes(m, catalogs, fixed);
     };
     const std::optional<double> f = largest_passing(ok, options.tolerance, 1.0 / 64, 64);
-    out.performance.a_max_reachable[k] = f ? *f * model_in.axes[k].a_max : 0.0;
+    return f ? *f * from.axes[k].a_max : 0.0;
+  };
+  const bool has_payload = std::any_of(base.bodies.begin(), base.bodies.end(), [](const Body& b) { return b.payload; });
+  out.performance.a_max_reachable_empty.assign(n, 0.0);
+  for (size_t k = 0; k < n; ++k) {
+    out.performance.a_max_reachable[k] = reachable(base, k);
+    out.performance.a_max_reachable_empty[k] = has_payload ? reachable(empty, k) : out.performance.a_max_reachable[k];
   }
-  out.performance.payload_capacity = payload_capacity(named, catalogs, options.run, options.tolerance);
-  if (options.fastest) out.fastest = fastest_cycle(named, catalogs, options.run, options.tolerance);
+  if (options.payload_map > 1 && has_payload)
+    out.performance.payload_map =
+        payload_map(named, catalogs, fixed, options.payload_map, options.payload_offset, options.tolerance);
+  out.performance.payload_capacity = payload_capacity(named, catalogs, fixed, options.tolerance);
+  if (options.fastest) out.fastest = fastest_cycle(named, catalogs, fixed, options.tolerance);
   out.notes.insert(out.notes.begin(),
                    fmt::format("design 1 is the outside-in sizing's: each axis takes its {} passing guide and drive "
                                "train with the parts outboard of it fixed (ranked by {}{})",

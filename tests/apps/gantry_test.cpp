@@ -1479,6 +1479,37 @@ TEST_F(CliTest, SizeSaysWhichDutyApplies) {
 
 // ---- the design loop, as a user runs it ----
 
+// The payload map of gantry design and of the report, on the pick-and-place example: a 3 x 3 grid
+// of capacities whose centre is the nominal capacity (the same bisection), and the report's
+// performance section with its chart.
+TEST_F(CliTest, PayloadMapInTheDesignAndTheReport) {
+  const std::string scenario = shell_quote((kSourceDir / "examples" / "sized_pick_place.toml").string());
+  const json j = run_json("design " + scenario + " --top 1 --payload-map 3 --payload-offset 40mm --format json");
+  const json& map = j["performance"]["payload_map"];
+  ASSERT_TRUE(map.is_object());
+  EXPECT_EQ(map["dx_m"], json({-0.04, 0.0, 0.04}));
+  ASSERT_EQ(map["capacity_kg"].size(), 3u);
+  EXPECT_NEAR(map["capacity_kg"][1][1].get<double>(), j["performance"]["payload_capacity_kg"].get<double>(), 1e-9);
+  for (const auto& row : map["capacity_kg"]) {
+    ASSERT_EQ(row.size(), 3u);
+    for (const auto& c : row) EXPECT_GT(c.get<double>(), 0);
+  }
+  for (const char* axis : {"Y", "Z"}) {
+    const json& a = j["performance"]["axes"][axis];
+    // without the payload an axis reaches at least the acceleration it reaches with it
+    EXPECT_GE(a["a_max_reachable_payload_off"].get<double>(), a["a_max_reachable"].get<double>()) << axis;
+  }
+  const Result r = run("report " + scenario + " --payload-map 2 -o " + q("map.html"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string html = read_text(file("map.html"));
+  const size_t at = html.find("<h2>Performance</h2>");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NE(html.find("<svg", at), std::string::npos);
+  const Result bad = run("design " + scenario + " --payload-map 3 --payload-offset 40kg");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--payload-offset 40kg"), std::string::npos) << bad.err;
+}
+
 // gantry design's JSON keys (a contract), on the ball-screw example: the designs lightest first,
 // their BOMs, the fastest cycle with what limits the axis, and the performance
 TEST_F(CliTest, DesignJsonHasTheContractKeys) {

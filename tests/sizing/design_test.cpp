@@ -96,17 +96,17 @@ TEST(Design, FastestCycleOfOneAxisIsTheTrapezoidAtTheTrainsLimits) {
   EXPECT_FALSE(size_robot(faster, set, SizingRunOptions{}).sizing.pass);
 }
 
-TEST(Design, PayloadCapacityOfAVerticalAxis) {
-  // Z lifts 20 kg of slide and 10 kg of payload at 2 m/s^2; the rack permits 1000 N, the motor
-  // far more: m_max = 1000 / (9.81 + 2) - 20 = 64.674 kg
-  const std::string text = std::string(R"(
+// Z lifts 20 kg of slide and 10 kg of payload at 2 m/s^2; the rack permits 1000 N, the motor far more
+std::string lift() {
+  return std::string(R"(
 [[axis]]
 name = "Z"
 direction = [0, 0, 1]
 range = ["-500 mm", "0 mm"]
 v_max = "0.5 m/s"
 a_max = "2 m/s^2"
-)") + kFactors + R"(
+)") + kFactors +
+         R"(
 [[body]]
 name = "slide"
 axis = "Z"
@@ -119,12 +119,39 @@ mass = "10 kg"
 com = ["0 mm", "0 mm", "-100 mm"]
 payload = true
 )";
-  const Model model = compile_scenario(text, "lift.toml");
+}
+
+// m_max = 1000 / (9.81 + 2) - 20 = 64.674 kg
+TEST(Design, PayloadCapacityOfAVerticalAxis) {
+  const Model model = compile_scenario(lift(), "lift.toml");
   const CatalogSet set = catalogs(100, 3000, 1000);
   const Model named = with_named_parts(model, size_robot(model, set, SizingRunOptions{}).sizing);
   const std::optional<double> m = payload_capacity(named, set, SizingRunOptions{}, 1e-6);
   ASSERT_TRUE(m);
   EXPECT_NEAR(*m, 1000 / (9.81 + 2) - 20, 1e-4);
+  // the rack's force does not depend on where the payload's centre of mass sits: the same
+  // capacity over the whole map
+  const PayloadMap map = payload_map(named, set, SizingRunOptions{}, 3, 0.1, 1e-6);
+  ASSERT_EQ(map.capacity.size(), 3u);
+  EXPECT_DOUBLE_EQ(map.dx.front(), -0.1);
+  EXPECT_DOUBLE_EQ(map.dy.back(), 0.1);
+  for (const auto& row : map.capacity) {
+    ASSERT_EQ(row.size(), 3u);
+    for (const std::optional<double>& c : row) EXPECT_NEAR(c.value_or(0), 1000 / (9.81 + 2) - 20, 1e-4);
+  }
+}
+
+// The acceleration the rack allows, payload on and off: m (g + a) = 1000 N with m = 30 kg, then
+// 20 kg: a = 1000 / 30 - 9.81 = 23.52 m/s^2 and 1000 / 20 - 9.81 = 40.19 m/s^2 (the bisection's
+// lower end, within its tolerance)
+TEST(Design, ReachableAccelerationWithAndWithoutThePayload) {
+  DesignOptions options;
+  options.top = 1;
+  options.tolerance = 1e-6;
+  const DesignResult d = design_robot(compile_scenario(lift(), "lift.toml"), catalogs(100, 3000, 1000), options);
+  ASSERT_EQ(d.performance.a_max_reachable.size(), 1u);
+  EXPECT_NEAR(d.performance.a_max_reachable[0], 1000.0 / 30 - 9.81, 1e-4);
+  EXPECT_NEAR(d.performance.a_max_reachable_empty[0], 1000.0 / 20 - 9.81, 1e-4);
 }
 
 TEST(Design, NamedPartsKeepTheChoices) {

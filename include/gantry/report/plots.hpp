@@ -2,6 +2,7 @@
 // SVG text to embed in the page (no network, no script).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,11 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 // shown with its SI prefix).
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max);
+
+// A value per cell of a grid (values[j][i] at x[i], y[j]), each cell coloured from red (the least)
+// to green (the largest) and labelled with its value; a cell without one grey.
+std::string grid_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                           const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<std::vector<std::optional<double>>>& values);
 
 }  // namespace gantry

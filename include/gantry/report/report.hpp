@@ -17,6 +17,8 @@ struct ReportOptions {
   double rate_Hz = 200;                     // sampling of the cycle's plots and history
   std::vector<std::string> input_warnings;  // of reading the scenario (Diagnostics), listed first
   bool part_masses = true;                  // the parts' masses fed back (gantry size --part-masses)
+  int payload_map = 0;                      // n > 1: a performance section with the payload capacity over an n x n grid
+  double payload_offset = 0.1;              // [m]: of the payload's centre of mass in X and Y, the grid's half width
 };
 
 // Computes everything (loads in the paper's sense case, envelope, cycle or the full-stroke default,

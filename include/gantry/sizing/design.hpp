@@ -19,7 +19,9 @@ struct DesignOptions {
   // what the designs are ranked by; nullopt: by price where every row of every catalog the search
   // draws guides and drive trains from has a price, else by installed mass
   std::optional<PartRanking> ranking;
-  bool scale_cycle = true;  // with [requirements] cycle_time, size on the cycle scaled to meet it
+  bool scale_cycle = true;      // with [requirements] cycle_time, size on the cycle scaled to meet it
+  int payload_map = 0;          // n > 1: the payload capacity over an n x n grid of com offsets
+  double payload_offset = 0.1;  // [m]: the grid's half width
 };
 
 struct Design {
@@ -62,11 +64,25 @@ CycleScaling scale_to_cycle_time(const Model& model, double required);
 // The model with every axis' accelerations at `fraction` of its own (moves' own a_max capped).
 Model with_acceleration_fraction(const Model& model, double fraction);
 
-struct Performance {
-  std::optional<double> payload_capacity;  // [kg]: the largest payload (at its centres of mass) that passes
-  std::vector<double> v_max_reachable;     // per axis: the train's top speed [m/s or rad/s]
-  std::vector<double> a_max_reachable;     // per axis: the largest acceleration that passes over the cycle
+// The payload capacity over a grid of offsets of the payload's centre of mass in world X and Y
+// (every payload body's com moved alike), parts fixed.
+struct PayloadMap {
+  std::vector<double> dx, dy;                                // the offsets [m]
+  std::vector<std::vector<std::optional<double>>> capacity;  // [iy][ix] [kg]
 };
+
+struct Performance {
+  std::optional<double> payload_capacity;     // [kg]: the largest payload (at its centres of mass) that passes
+  std::vector<double> v_max_reachable;        // per axis: the train's top speed [m/s or rad/s]
+  std::vector<double> a_max_reachable;        // per axis: the largest acceleration that passes over the cycle
+  std::vector<double> a_max_reachable_empty;  // the same without the payload (its bodies' masses ~0)
+  std::optional<PayloadMap> payload_map;      // with DesignOptions::payload_map
+};
+
+// The capacities of payload_capacity with the payload's centre of mass offset by each (dx, dy) of
+// an n x n grid over [-offset, offset]^2, to a relative tolerance.
+PayloadMap payload_map(const Model& named, const CatalogSet& catalogs, const SizingRunOptions& run, int n,
+                       double offset, double tolerance = 1e-2);
 
 struct DesignResult {
   Model model;                              // the scenario's, the design's parts as bodies
