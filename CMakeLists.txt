@@ -62,6 +62,7 @@ add_library(gantry_loads
   src/model/roller_system.cpp
   src/model/components.cpp
   src/model/uncertain.cpp
+  src/model/inertia.cpp
   src/core/units.cpp
   src/io/toml_reader.cpp
   src/io/scenario.cpp
@@ -70,6 +71,7 @@ add_library(gantry_loads
   src/io/components.cpp
   src/io/writer.cpp
   src/io/reference.cpp
+  src/io/text_file.cpp
   src/loads/kinematics.cpp
   src/loads/body_loads.cpp
   src/loads/centre_loads.cpp

@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <set>
 
+#include "gantry/io/text_file.hpp"
 #include "gantry/model/finalize.hpp"
+#include "gantry/model/inertia.hpp"
 #include "gantry/model/uncertain.hpp"
 #include "scenario_parts.hpp"
 
@@ -208,6 +208,21 @@ void read_axis(TableReader& t, Axis& axis, Spec& model, Diagnostics& diag) {
 
 Matrix3 diagonal(const Vector3& d) { return d.asDiagonal(); }
 
+// the tensor of `inertia` (Ixx, Iyy, Izz) and `inertia_products` (the entries Ixy, Ixz, Iyz, as
+// URDF writes them), checked to be a rigid body's
+Matrix3 with_products(TableReader& t, const Vector3& d, const Vector3& p) {
+  Matrix3 I;
+  I << d.x(), p.x(), p.y(), p.x(), d.y(), p.z(), p.y(), p.z(), d.z();
+  if (!is_rigid_body_inertia(I)) {
+    const Vector3 m = principal_moments(I);
+    t.fail("inertia_products",
+           fmt::format("no body has this inertia tensor (principal moments {:.6g}, {:.6g}, {:.6g} kg*m^2), expected "
+                       "principal moments >= 0, each at most the sum of the other two",
+                       m.x(), m.y(), m.z()));
+  }
+  return I;
+}
+
 // A range [low, high] where a value may be uncertain (issue 15): two quantities of the key's
 // dimension (or two plain numbers where `d` is null), low <= high. Nothing for a node that is not
 // an array.
@@ -294,8 +309,11 @@ void read_body(TableReader& t, Body& body, Spec& model, Diagnostics& diag) {
   body.com = read_com(t, model, index);
   check_lever(t, "com", body.com, model, diag);
   const std::optional<Vector3> inertia = t.optional_vector_quantity("inertia", dim::inertia);
+  const std::optional<Vector3> products = t.optional_vector_quantity("inertia_products", dim::inertia);
   const toml::table* shape_table = t.optional_table("shape");
   if (inertia && shape_table) t.fail("shape", "both 'inertia' and 'shape' given, expected one of them");
+  if (products && !inertia)
+    t.fail("inertia_products", "given without 'inertia', expected the moments Ixx, Iyy, Izz in 'inertia' beside them");
   if (shape_table) {
     auto [shape, shape_mass] = read_shape(t, "shape", *shape_table);
     if (!mass && !shape_mass) t.fail("mass", "missing, expected a mass (or a shape with a density)");
@@ -318,6 +336,7 @@ void read_body(TableReader& t, Body& body, Spec& model, Diagnostics& diag) {
         t.fail("inertia",
                "no body has these moments, expected each at most the sum of the other two (Ixx <= Iyy + Izz ...)");
       body.inertia = diagonal(*inertia);
+      if (products) body.inertia = with_products(t, *inertia, *products);
     }
   }
   check_positive(t, "mass", body.mass, dim::mass, "80 kg");
@@ -819,25 +838,7 @@ Model compile_scenario(std::string_view text, const std::string& file) {
 }
 
 Model load_scenario_file(const std::string& path, Diagnostics& diag) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError({path, 0, 0}, "is a directory, expected a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open the file, expected a readable scenario file");
-  // read one byte past the limit, never more: a huge file or a device does not fill the memory
-  std::string text(kMaxScenarioBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the file, expected a readable scenario file");
-  if (text.size() > kMaxScenarioBytes) {
-    const auto size = std::filesystem::file_size(path, ec);
-    const std::string got = ec ? fmt::format("more than {} bytes", kMaxScenarioBytes) : fmt::format("{} bytes", size);
-    throw InputError({path, 0, 0}, fmt::format("{}, expected a scenario of at most {} MiB ({} bytes)", got,
-                                               kMaxScenarioBytes / (1024 * 1024), kMaxScenarioBytes));
-  }
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw InputError({path, 1, 1}, "the file is empty, expected a scenario");
-  return compile_scenario(text, path, diag);
+  return compile_scenario(read_text_file(path, "scenario", kMaxScenarioBytes), path, diag);
 }
 
 Model load_scenario_file(const std::string& path) {

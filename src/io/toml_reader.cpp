@@ -26,8 +26,8 @@ const std::set<std::string>& format_keys() {
         "at", "radial", "axial", "bilateral", "moments", "moment_stiffness_length", "count", "share", "drive_stiffness",
         "roller_stiffness", "mounted_on", "parts_at",
         // [[body]], shape, [[force]]
-        "role", "mass", "com", "inertia", "shape", "payload", "solid_cylinder", "ring", "disc", "box", "point",
-        "radius", "length", "density", "outer_radius", "inner_radius", "thickness", "size", "moment",
+        "role", "mass", "com", "inertia", "inertia_products", "shape", "payload", "solid_cylinder", "ring", "disc",
+        "box", "point", "radius", "length", "density", "outer_radius", "inner_radius", "thickness", "size", "moment",
         // [scheme], [scheme.masses], [scheme.axis4]
         "a", "b", "c", "d", "e", "f", "h", "i", "j", "k", "l", "n", "o", "p", "r", "s", "u", "v", "w", "L1", "L2", "L3",
         "B1", "B2", "B3", "masses", "axis4", "object", "effector", "orientation", "vertical", "carriage", "beam",

@@ -31,12 +31,20 @@ std::string q(double v, const Unit& u, double reference = 0) {
   return fmt::format("\"{} {}\"", shortest_decimal(v * u.per_si, kWrittenTolerance, reference * u.per_si), u.symbol);
 }
 
-std::string vec(const Vector3& v, const Unit& u) {
-  const double n = v.norm();
+// each component within kWrittenTolerance of `reference` (the vector's length by default)
+std::string vec(const Vector3& v, const Unit& u, double reference = -1) {
+  const double n = reference >= 0 ? reference : v.norm();
   return fmt::format("[{}, {}, {}]", q(v.x(), u, n), q(v.y(), u, n), q(v.z(), u, n));
 }
 
 std::string number(double v) { return shortest_decimal(v, kWrittenTolerance); }
+
+const Unit& display_unit(std::string_view symbol) {
+  static const Unit* const units[] = {&mm, &deg, &kg, &seconds, &kgm2, &m_s, &deg_s, &m_s2, &deg_s2, &N, &Nm};
+  for (const Unit* u : units)
+    if (symbol == u->symbol) return *u;
+  throw_precondition("display unit", fmt::format("no display unit '{}'", symbol), __FILE__, __LINE__);
+}
 
 // a unit vector: each component within kWrittenTolerance of the length 1
 std::string dir(const Vector3& v) {
@@ -295,8 +303,10 @@ std::string general_form_toml(const Model& model) {
     if (b.shape && diagonal && principal_inertia(*b.shape, b.mass) == b.inertia.diagonal()) {
       line(fmt::format("shape = {}", shape_toml(*b.shape)));
     } else if (b.inertia != Matrix3::Zero()) {
-      // a general inertia has no key of its own yet: only its diagonal is written (see note below)
       line(fmt::format("inertia = {}", vec(b.inertia.diagonal(), kgm2)));
+      const Vector3 products(b.inertia(0, 1), b.inertia(0, 2), b.inertia(1, 2));
+      if (products != Vector3::Zero())
+        line(fmt::format("inertia_products = {}", vec(products, kgm2, b.inertia.diagonal().norm())));
     }
     if (b.payload) line("payload = true");
   }
@@ -354,6 +364,29 @@ std::string general_form_toml(const Model& model) {
     if (r->damping != 0.02) line(fmt::format("damping = {}", number(r->damping)));
   }
   return out;
+}
+
+std::string written_quantity(double value, std::string_view unit, double reference) {
+  return q(value, display_unit(unit), reference);
+}
+
+std::string written_vector(const Vector3& v, std::string_view unit, double reference) {
+  return vec(v, display_unit(unit), reference);
+}
+
+std::string written_direction(const Vector3& v) { return dir(v); }
+
+std::string written_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\')
+      out += fmt::format("\\{}", c);
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    else
+      out += c;
+  }
+  return out + "\"";
 }
 
 }  // namespace gantry

@@ -685,6 +685,30 @@ mass = "10 kg"
 com = ["10 mm", "0 mm", "-20 mm"]
 )";
 
+// inertia_products complete the tensor (URDF's ixy, ixz, iyz entries) and are written back
+TEST(GeneralForm, InertiaProductsReadAndWriteBack) {
+  const std::string text = std::string(kMinimal) + R"(
+[[body]]
+name = "turned"
+axis = "Z"
+mass = "10 kg"
+com = ["0.1 m", "0 m", "0 m"]
+inertia = ["0.3 kg*m^2", "0.4 kg*m^2", "0.5 kg*m^2"]
+inertia_products = ["-0.05 kg*m^2", "0.02 kg*m^2", "0.01 kg*m^2"]
+)";
+  const Model m = compile_scenario(text, "p.toml");
+  const Matrix3& I = m.bodies[1].inertia;
+  EXPECT_DOUBLE_EQ(I(0, 1), -0.05);
+  EXPECT_DOUBLE_EQ(I(1, 0), -0.05);
+  EXPECT_DOUBLE_EQ(I(0, 2), 0.02);
+  EXPECT_DOUBLE_EQ(I(2, 1), 0.01);
+  EXPECT_DOUBLE_EQ(I(2, 2), 0.5);
+  const std::string written = general_form_toml(m);
+  EXPECT_NE(written.find("inertia_products = [\"-0.05 kg*m^2\", \"0.02 kg*m^2\", \"0.01 kg*m^2\"]"), std::string::npos)
+      << written;
+  expect_same_model(m, compile_scenario(written, "p2.toml"));
+}
+
 // [[load_case]] and [duty] read into SI, the axes not named at 0 (clamped into the range), and
 // written back
 TEST(GeneralForm, LoadCasesAndDutyReadAndWriteBack) {

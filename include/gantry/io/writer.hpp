@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "gantry/model/model.hpp"
 
@@ -14,5 +15,16 @@ namespace gantry {
 constexpr double kWrittenTolerance = 1e-9;
 
 std::string general_form_toml(const Model& model);
+
+// Single values as general_form_toml writes them, for the other writers of scenario files (the
+// URDF import): the quoted shortest decimal in a display unit, `unit` one of "mm", "deg", "kg",
+// "s", "kg*m^2", "m/s", "deg/s", "m/s^2", "deg/s^2", "N", "N*m" (PreconditionError otherwise),
+// within kWrittenTolerance of `reference` where given; a vector's components within it of its
+// length (or of `reference`); a unit direction's of 1.
+std::string written_quantity(double value, std::string_view unit, double reference = 0);
+std::string written_vector(const Vector3& v, std::string_view unit, double reference = -1);
+std::string written_direction(const Vector3& v);
+// a TOML basic string: "name", with quotes, backslashes and control characters escaped
+std::string written_string(std::string_view text);
 
 }  // namespace gantry
