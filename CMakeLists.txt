@@ -156,15 +156,26 @@ set_target_properties(gantry_report PROPERTIES EXPORT_NAME report)
 target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE PkgConfig::CAIRO PkgConfig::PLPLOT)
 target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
 
+# robot descriptions in and out (docs/robot-descriptions.md): URDF read by urdfdom (with its
+# TinyXML and console_bridge), MJCF written with tinyxml2
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+add_library(gantry_exchange
+  src/exchange/urdf.cpp)
+add_library(gantry::exchange ALIAS gantry_exchange)
+set_target_properties(gantry_exchange PROPERTIES EXPORT_NAME exchange)
+target_link_libraries(gantry_exchange PUBLIC gantry::loads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+target_compile_options(gantry_exchange PRIVATE ${GANTRY_WARNINGS})
+
 add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp)
-target_link_libraries(gantry PRIVATE gantry::loads gantry::report CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gantry PRIVATE gantry::loads gantry::report gantry::exchange CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(gantry PRIVATE ${GANTRY_WARNINGS})
 
-# cmake --install: the headers, both libraries, the command and a CMake package, so that
+# cmake --install: the headers, the three libraries, the command and a CMake package, so that
 # another project finds it with find_package(gantry CONFIG REQUIRED) and links gantry::loads
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS gantry_loads gantry_report EXPORT gantryTargets
+install(TARGETS gantry_loads gantry_report gantry_exchange EXPORT gantryTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gantry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/gantry DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -5,7 +5,7 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libmujoco-dev libqhull-dev libbenchmark-dev libcsv-dev pkg-config libcairo2-dev
-          fonts-dejavu-core libplplot-dev libtinyxml2-dev
+          fonts-dejavu-core libplplot-dev libtinyxml2-dev liburdfdom-dev
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,7 @@
 
 #include "cli_state.hpp"
 #include "gantry/draw/scheme.hpp"
+#include "gantry/exchange/urdf.hpp"
 #include "gantry/gantry.hpp"
 #include "gantry/report/report.hpp"
 
@@ -423,6 +424,32 @@ int run_report(const ReportCliOptions& o) {
   return 0;
 }
 
+struct ImportCliOptions {
+  std::string file, output;
+};
+
+// The URDF as a scenario with placeholders; the scenario is compiled before it is written, so that
+// what is written loads.
+int run_import(const ImportCliOptions& o) {
+  const gantry::UrdfImport imported = gantry::import_urdf_file(o.file);
+  const std::string text = gantry::urdf_scenario_toml(imported);
+  const std::string written = o.output.empty() ? "<stdout>" : o.output;
+  gantry::Diagnostics diag;
+  try {
+    gantry::compile_scenario(text, written, diag);
+  } catch (const gantry::InputError& e) {
+    throw gantry::InputError({o.file, 0, 0}, fmt::format("the scenario written from it does not load: {}", e.what()));
+  }
+  emit(text, o.output);
+  for (const std::string& n : imported.notes) std::cerr << n << "\n";
+  print_warnings(diag.warnings);
+  std::cerr << fmt::format(
+      "note: {}: {} axes and {} bodies from {}; fill in the lines marked \"fill in\" (accelerations, calculus "
+      "centres, rollers, drives, payload)\n",
+      written, imported.axes.size(), imported.bodies.size(), o.file);
+  return 0;
+}
+
 int run_example(bool general, const std::string& output) {
   if (general)
     emit(gantry::general_form_toml(gantry::load_reference()), output);
@@ -589,6 +616,14 @@ int main(int argc, char** argv) {
                     "In the general form ([[axis]], [[body]]) instead of the paper's [scheme] form");
   example->add_option("-o,--output", example_output, "Write to this file instead of standard output");
 
+  ImportCliOptions io;
+  CLI::App* import_cmd = app.add_subcommand(
+      "import",
+      "Read a URDF: its prismatic and revolute joints as axes, its links' inertials as bodies, written as a "
+      "scenario whose rollers, drives, centres and accelerations are placeholders to fill in");
+  import_cmd->add_option("file", io.file, "The URDF file")->required();
+  import_cmd->add_option("-o,--output", io.output, "The scenario (TOML) to write instead of standard output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -604,6 +639,7 @@ int main(int argc, char** argv) {
     if (*scheme) return run_scheme(so);
     if (*report) return run_report(ro);
     if (*example) return run_example(general, example_output);
+    if (*import_cmd) return run_import(io);
   } catch (const gantry::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -1,11 +1,13 @@
 // Umbrella header: every public header of the library gantry::loads (the scheme and the report,
-// gantry::report, have their own: gantry/draw/ and gantry/report/).
+// gantry::report, have their own: gantry/draw/ and gantry/report/; so have the URDF import and
+// the MJCF export, gantry::exchange: gantry/exchange/).
 #pragma once
 
 #include "gantry/core/error.hpp"
 #include "gantry/core/types.hpp"
 #include "gantry/core/units.hpp"
 #include "gantry/io/scenario.hpp"
+#include "gantry/io/text_file.hpp"
 #include "gantry/io/writer.hpp"
 #include "gantry/loads/batch.hpp"
 #include "gantry/loads/envelope.hpp"
@@ -16,6 +18,7 @@
 #include "gantry/loads/quantities.hpp"
 #include "gantry/loads/roller_solver.hpp"
 #include "gantry/model/finalize.hpp"
+#include "gantry/model/inertia.hpp"
 #include "gantry/model/model.hpp"
 #include "gantry/model/state.hpp"
 #include "gantry/model/uncertain.hpp"

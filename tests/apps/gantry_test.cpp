@@ -1549,3 +1549,39 @@ TEST_F(CliTest, SizeWritesTheBomCsv) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(fs::exists(file("bom2.csv")));
 }
+
+// gantry import writes a scenario that gantry loads runs on as it is, and again once a placeholder
+// is filled in; what it could not map goes to the standard error
+TEST_F(CliTest, ImportWritesAScenarioThatLoads) {
+  const std::string urdf = shell_quote((kSourceDir / "tests" / "data" / "urdf" / "portal_gantry.urdf").string());
+  const Result r = run("import " + urdf + " -o " + q("portal.toml"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("portal_gantry.urdf:19:3: note: link 'base' rests on the base"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("portal.toml: 3 axes and 4 bodies from "), std::string::npos) << r.err;
+  EXPECT_EQ(run_json("loads " + q("portal.toml") + " --format json").at("rollers").at("leg").size(), 0u);
+  // the first axis' roller uncommented and made a carriage that holds every component
+  std::string text = read_text(file("portal.toml"));
+  const std::string roller = "# [[axis.roller]]\n# name = \"T1\"\n# at = ";
+  const size_t at = text.find(roller);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, roller.size(), "[[axis.roller]]\nname = \"T1\"\nat = ");
+  text.erase(text.find("# radial = ", at), 2);
+  const std::string bilateral = "# bilateral = false";
+  text.replace(text.find(bilateral, at), bilateral.size(),
+               "bilateral = true\naxial = [0, 1, 0]\nmoments = [\"roll\", \"pitch\", \"yaw\"]\n"
+               "moment_stiffness_length = \"10 mm\"");
+  write_text(file("filled.toml"), text);
+  EXPECT_EQ(run_json("loads " + q("filled.toml") + " --format json").at("rollers").at("leg").size(), 1u);
+  // without -o, to the standard output
+  EXPECT_EQ(run("import " + urdf).out, read_text(file("portal.toml")));
+}
+
+TEST_F(CliTest, ImportErrorIsAtTheElementAndWritesNothing) {
+  write_text(file("bad.urdf"), "<robot name=\"r\">\n  <link name=\"base\">\n</robot>\n");
+  const Result r = run("import " + q("bad.urdf") + " -o " + q("out.toml"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            file("bad.urdf").string() + ":3:1: error: XML: Error reading end tag., expected a well-formed URDF\n");
+  EXPECT_FALSE(fs::exists(file("out.toml")));
+}

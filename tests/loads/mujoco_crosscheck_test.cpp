@@ -35,6 +35,7 @@
 #include "gantry/model/finalize.hpp"
 #include "gantry/model/model.hpp"
 #include "gantry/model/state.hpp"
+#include "support/mujoco.hpp"
 
 namespace gantry {
 namespace {
@@ -108,29 +109,10 @@ std::string build_mjcf(const Case& c) {
   return xml;
 }
 
-struct MjModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+using test_support::MjDataPtr;
+using test_support::MjModelPtr;
 
-MjModelPtr load_mjcf(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "crosscheck.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) return nullptr;
-  const int i = mj_findFileVFS(vfs.get(), name);
-  if (i < 0) return nullptr;
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m) ADD_FAILURE() << "mj_loadXML: " << error << "\n" << xml;
-  return MjModelPtr(m);
-}
+MjModelPtr load_mjcf(const std::string& xml) { return test_support::load_mujoco(xml, "crosscheck.xml"); }
 
 // ---------------------------------------------------------------------------------------------
 // comparison
