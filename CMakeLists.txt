@@ -161,7 +161,8 @@ target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 add_library(gantry_exchange
-  src/exchange/urdf.cpp)
+  src/exchange/urdf.cpp
+  src/exchange/mjcf.cpp)
 add_library(gantry::exchange ALIAS gantry_exchange)
 set_target_properties(gantry_exchange PROPERTIES EXPORT_NAME exchange)
 target_link_libraries(gantry_exchange PUBLIC gantry::loads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)

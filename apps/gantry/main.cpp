@@ -12,6 +12,7 @@
 
 #include "cli_state.hpp"
 #include "gantry/draw/scheme.hpp"
+#include "gantry/exchange/mjcf.hpp"
 #include "gantry/exchange/urdf.hpp"
 #include "gantry/gantry.hpp"
 #include "gantry/report/report.hpp"
@@ -450,6 +451,20 @@ int run_import(const ImportCliOptions& o) {
   return 0;
 }
 
+struct ExportCliOptions {
+  std::string file, mjcf, payload = "on";
+};
+
+int run_export(const ExportCliOptions& o) {
+  gantry::Diagnostics diag;
+  const gantry::Model model = load(o.file, diag);
+  const gantry::MjcfExport mjcf = gantry::model_mjcf(model, o.payload == "on");
+  gantry::write_file_atomically(o.mjcf, mjcf.xml);
+  print_warnings(diag.warnings);
+  for (const std::string& n : mjcf.notes) std::cerr << "note: " << n << "\n";
+  return 0;
+}
+
 int run_example(bool general, const std::string& output) {
   if (general)
     emit(gantry::general_form_toml(gantry::load_reference()), output);
@@ -624,6 +639,15 @@ int main(int argc, char** argv) {
   import_cmd->add_option("file", io.file, "The URDF file")->required();
   import_cmd->add_option("-o,--output", io.output, "The scenario (TOML) to write instead of standard output");
 
+  ExportCliOptions xo;
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write the scenario for other tools: as MuJoCo MJCF (--mjcf FILE)");
+  export_cmd->add_option("file", xo.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
+  export_cmd->add_option("--mjcf", xo.mjcf, "The MJCF file to write: one body and joint per axis, the inertials")
+      ->required();
+  export_cmd->add_option("--payload", xo.payload, "on (default) or off: the payload bodies in it or not")
+      ->check(CLI::IsMember({"on", "off"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -640,6 +664,7 @@ int main(int argc, char** argv) {
     if (*report) return run_report(ro);
     if (*example) return run_example(general, example_output);
     if (*import_cmd) return run_import(io);
+    if (*export_cmd) return run_export(xo);
   } catch (const gantry::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

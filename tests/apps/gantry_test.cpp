@@ -1585,3 +1585,24 @@ TEST_F(CliTest, ImportErrorIsAtTheElementAndWritesNothing) {
             file("bad.urdf").string() + ":3:1: error: XML: Error reading end tag., expected a well-formed URDF\n");
   EXPECT_FALSE(fs::exists(file("out.toml")));
 }
+
+// gantry export --mjcf writes the model (tests/exchange/mjcf_test.cpp loads it in MuJoCo) and says
+// what it leaves out
+TEST_F(CliTest, ExportMjcfWritesTheModel) {
+  const Result r = run("export --mjcf " + q("fp4.xml"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "note: the guides' friction (0.01) is not in the MJCF: its drive forces are without it, as gantry's drive "
+            "forces are (friction_N apart)\n");
+  const std::string xml = read_text(file("fp4.xml"));
+  EXPECT_NE(xml.find("<joint name=\"C\" type=\"hinge\" pos=\"0.52 1.6 -1.3\" axis=\"0 0 1\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<body name=\"object\""), std::string::npos);
+  const Result off = run("export --mjcf " + q("off.xml") + " --payload off");
+  EXPECT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(read_text(file("off.xml")).find("<body name=\"object\""), std::string::npos);
+  EXPECT_EQ(run("export").code, 2);  // --mjcf is required
+  const Result bad = run("export --mjcf " + q("bad.xml") + " " + q("missing.toml"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(file("bad.xml")));
+}
