@@ -157,20 +157,23 @@ target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE PkgConfig::CAIR
 target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
 
 # robot descriptions in and out (docs/robot-descriptions.md): URDF read by urdfdom (with its
-# TinyXML and console_bridge), MJCF written with tinyxml2
+# TinyXML and console_bridge), MJCF written with tinyxml2, the IDTA 02021 submodel with nlohmann-json
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 add_library(gantry_exchange
   src/exchange/urdf.cpp
-  src/exchange/mjcf.cpp)
+  src/exchange/mjcf.cpp
+  src/exchange/idta.cpp)
 add_library(gantry::exchange ALIAS gantry_exchange)
 set_target_properties(gantry_exchange PROPERTIES EXPORT_NAME exchange)
-target_link_libraries(gantry_exchange PUBLIC gantry::loads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+target_link_libraries(gantry_exchange PUBLIC gantry::loads
+                      PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
 target_compile_options(gantry_exchange PRIVATE ${GANTRY_WARNINGS})
 
 add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp)
 target_link_libraries(gantry PRIVATE gantry::loads gantry::report gantry::exchange CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(gantry PRIVATE ${GANTRY_WARNINGS})
+target_compile_definitions(gantry PRIVATE GANTRY_VERSION="${PROJECT_VERSION}")
 
 # cmake --install: the headers, the three libraries, the command and a CMake package, so that
 # another project finds it with find_package(gantry CONFIG REQUIRED) and links gantry::loads

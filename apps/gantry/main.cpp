@@ -6,12 +6,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 
 #include "cli_state.hpp"
 #include "gantry/draw/scheme.hpp"
+#include "gantry/exchange/idta.hpp"
 #include "gantry/exchange/mjcf.hpp"
 #include "gantry/exchange/urdf.hpp"
 #include "gantry/gantry.hpp"
@@ -452,16 +454,57 @@ int run_import(const ImportCliOptions& o) {
 }
 
 struct ExportCliOptions {
-  std::string file, mjcf, payload = "on";
+  std::string file, mjcf, idta, payload = "on", rate = "1 kHz";
 };
 
+// now, as xs:dateTime in UTC: "2026-12-22T08:00:00Z"
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
 int run_export(const ExportCliOptions& o) {
+  if (o.mjcf.empty() && o.idta.empty())
+    throw gantry::InputError({"gantry export", 0, 0}, "nothing to write, expected --mjcf FILE or --idta DIR");
   gantry::Diagnostics diag;
   const gantry::Model model = load(o.file, diag);
-  const gantry::MjcfExport mjcf = gantry::model_mjcf(model, o.payload == "on");
-  gantry::write_file_atomically(o.mjcf, mjcf.xml);
+  std::vector<std::string> notes;
+  // every output made before any is written
+  gantry::MjcfExport mjcf;
+  if (!o.mjcf.empty()) {
+    mjcf = gantry::model_mjcf(model, o.payload == "on");
+    notes.insert(notes.end(), mjcf.notes.begin(), mjcf.notes.end());
+  }
+  gantry::IdtaExport idta;
+  if (!o.idta.empty()) {
+    gantry::IdtaOptions io;
+    io.rate_Hz = parse_rate(o.rate, "gantry export");
+    io.scenario_file = o.file.empty() ? gantry::kReferenceFile : o.file;
+    io.date_time = utc_now();
+    io.tool = "gantry-loads " GANTRY_VERSION;
+    idta = gantry::idta_export(model, io);
+    if (idta.default_cycle)
+      notes.push_back("the scenario has no [cycle]: the IDTA motion files hold the full-stroke cycle");
+  }
+  if (!o.mjcf.empty()) gantry::write_file_atomically(o.mjcf, mjcf.xml);
+  if (!o.idta.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.idta, ec);
+    if (ec || !std::filesystem::is_directory(o.idta))
+      throw gantry::InputError(
+          {"gantry export", 0, 0},
+          fmt::format("--idta {}: cannot create the directory, expected a directory to write to", o.idta));
+    for (const gantry::IdtaAxisFiles& f : idta.axes) {
+      gantry::write_file_atomically((std::filesystem::path(o.idta) / f.json_name).string(), f.json);
+      gantry::write_file_atomically((std::filesystem::path(o.idta) / f.csv_name).string(), f.csv);
+    }
+  }
   print_warnings(diag.warnings);
-  for (const std::string& n : mjcf.notes) std::cerr << "note: " << n << "\n";
+  for (const std::string& n : notes) std::cerr << "note: " << n << "\n";
   return 0;
 }
 
@@ -640,11 +683,16 @@ int main(int argc, char** argv) {
   import_cmd->add_option("-o,--output", io.output, "The scenario (TOML) to write instead of standard output");
 
   ExportCliOptions xo;
-  CLI::App* export_cmd =
-      app.add_subcommand("export", "Write the scenario for other tools: as MuJoCo MJCF (--mjcf FILE)");
+  CLI::App* export_cmd = app.add_subcommand(
+      "export",
+      "Write the scenario for other tools: as MuJoCo MJCF (--mjcf FILE), as IDTA 02021 sizing submodels with their "
+      "load cycles (--idta DIR)");
   export_cmd->add_option("file", xo.file, "Scenario file (TOML); the embedded GUDEL FP 4 reference when omitted");
-  export_cmd->add_option("--mjcf", xo.mjcf, "The MJCF file to write: one body and joint per axis, the inertials")
-      ->required();
+  export_cmd->add_option("--mjcf", xo.mjcf, "The MJCF file to write: one body and joint per axis, the inertials");
+  export_cmd->add_option("--idta", xo.idta,
+                         "The directory to write, per axis, the IDTA 02021 PowerDriveTrainSizing submodel (AAS JSON) "
+                         "and its motion file (CSV)");
+  export_cmd->add_option("--rate", xo.rate, "Sampling rate of the IDTA motion files, e.g. 1kHz (default)");
   export_cmd->add_option("--payload", xo.payload, "on (default) or off: the payload bodies in it or not")
       ->check(CLI::IsMember({"on", "off"}));
 

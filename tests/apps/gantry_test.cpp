@@ -1601,8 +1601,30 @@ TEST_F(CliTest, ExportMjcfWritesTheModel) {
   const Result off = run("export --mjcf " + q("off.xml") + " --payload off");
   EXPECT_EQ(off.code, 0) << off.err;
   EXPECT_EQ(read_text(file("off.xml")).find("<body name=\"object\""), std::string::npos);
-  EXPECT_EQ(run("export").code, 2);  // --mjcf is required
+  const Result nothing = run("export");
+  EXPECT_EQ(nothing.code, 2);
+  EXPECT_EQ(nothing.err, "gantry export: error: nothing to write, expected --mjcf FILE or --idta DIR\n");
   const Result bad = run("export --mjcf " + q("bad.xml") + " " + q("missing.toml"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(fs::exists(file("bad.xml")));
+}
+
+// gantry export --idta DIR writes each axis' IDTA 02021 submodel and motion file
+// (tests/exchange/idta_test.cpp checks their contents), dated now
+TEST_F(CliTest, ExportIdtaWritesASubmodelAndMotionFilePerAxis) {
+  const Result r = run("export --idta " + q("idta") + " --rate 100Hz");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (const std::string axis : {"X", "Y", "Z", "C"}) {
+    const json j = json::parse(read_text(file("idta") / (axis + ".json")));
+    const json& sm = j.at("submodels").at(0);
+    EXPECT_EQ(sm.at("idShort"), "PowerDriveTrainSizing");
+    const std::string date = sm.at("submodelElements").at(0).at("value").at(5).at("value");
+    EXPECT_EQ(date.size(), 20u) << date;  // 2026-12-22T08:00:00Z
+    EXPECT_EQ(date.substr(10, 1) + date.substr(19), "TZ") << date;
+    EXPECT_EQ(read_text(file("idta") / (axis + "_motion.csv")).substr(0, 9), "Time [s];");
+  }
+  const Result bad = run("export --idta " + q("idta2") + " --rate 0Hz");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(file("idta2")));
 }
