@@ -100,7 +100,9 @@ class Importer {
     doc_.Parse(text_.c_str(), nullptr, TIXML_ENCODING_UTF8);
     if (doc_.Error()) {
       const int row = std::max(doc_.ErrorRow(), 1), col = std::max(doc_.ErrorCol(), 1);
-      throw InputError({file_, row, col}, fmt::format("XML: {}, expected a well-formed URDF", doc_.ErrorDesc()));
+      std::string what = doc_.ErrorDesc();
+      while (!what.empty() && what.back() == '.') what.pop_back();
+      throw InputError({file_, row, col}, fmt::format("XML: {}, expected a well-formed URDF", what));
     }
     robot_ = doc_.RootElement();
     if (!robot_) throw InputError({file_, 0, 0}, "no root element, expected <robot>");

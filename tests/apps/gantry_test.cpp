@@ -665,6 +665,12 @@ TEST_F(CliTest, Help) {
   EXPECT_EQ(top.code, 0);
   EXPECT_NE(top.out.find("loads"), std::string::npos);
   EXPECT_NE(top.out.find("example"), std::string::npos);
+  EXPECT_NE(top.out.find("import"), std::string::npos);
+  EXPECT_NE(top.out.find("export"), std::string::npos);
+  const Result export_help = run("export --help");
+  EXPECT_EQ(export_help.code, 0);
+  for (const char* opt : {"--mjcf", "--idta", "--payload", "--rate"})
+    EXPECT_NE(export_help.out.find(opt), std::string::npos) << opt;
 }
 
 // ---- gantry envelope ----
@@ -1582,7 +1588,7 @@ TEST_F(CliTest, ImportErrorIsAtTheElementAndWritesNothing) {
   const Result r = run("import " + q("bad.urdf") + " -o " + q("out.toml"));
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err,
-            file("bad.urdf").string() + ":3:1: error: XML: Error reading end tag., expected a well-formed URDF\n");
+            file("bad.urdf").string() + ":3:1: error: XML: Error reading end tag, expected a well-formed URDF\n");
   EXPECT_FALSE(fs::exists(file("out.toml")));
 }
 

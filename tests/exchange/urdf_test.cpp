@@ -281,7 +281,7 @@ TEST(UrdfImport, InvalidInputsAreErrorsAtTheirElement) {
   };
   const std::vector<Bad> cases = {
       {"<robot name=\"r\">\n  <link name=\"base\">\n</robot>\n",
-       "bad.urdf:3:1: error: XML: Error reading end tag., expected a well-formed URDF"},
+       "bad.urdf:3:1: error: XML: Error reading end tag, expected a well-formed URDF"},
       {"<model name=\"r\"/>\n", "bad.urdf:1:1: error: root element <model>, expected <robot>"},
       {robot("  <xacro:property name=\"l\" value=\"1\"/>\n"),
        "bad.urdf:3:3: error: <xacro:property> is xacro, expected plain URDF (expand it with xacro first)"},
