@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libtomlplusplus-dev libfmt-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libmujoco-dev libqhull-dev libbenchmark-dev libcsv-dev pkg-config libcairo2-dev
           fonts-dejavu-core libplplot-dev libtinyxml2-dev liburdfdom-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib "$@")
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-jsonschema "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -22,6 +22,13 @@ gantry_test(mujoco_tests loads/mujoco_crosscheck_test.cpp)
 target_link_libraries(mujoco_tests PRIVATE mujoco::mujoco)
 gantry_test(exchange_tests exchange/urdf_test.cpp exchange/mjcf_test.cpp exchange/idta_test.cpp)
 target_link_libraries(exchange_tests PRIVATE gantry::exchange mujoco::mujoco)
+# gantry export --idta against the AAS V3.0 JSON schema, with Debian's python3-jsonschema (the other
+# python3 of such machines does not see Debian's packages: docs/python.md)
+set(GANTRY_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "The interpreter of the schema test (with python3-jsonschema)")
+add_test(NAME idta_schema
+         COMMAND ${GANTRY_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exchange/idta_schema_test.py $<TARGET_FILE:gantry>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/idta_schema_work)
+set_tests_properties(idta_schema PROPERTIES PASS_REGULAR_EXPRESSION "submodel files valid against")
 gantry_test(draw_tests draw/scheme_test.cpp)
 find_package(tinyxml2 REQUIRED)
 target_link_libraries(draw_tests PRIVATE tinyxml2::tinyxml2 PkgConfig::CAIRO)

@@ -42,11 +42,11 @@ json file(const std::string& id_short, const std::string& semantic_id, const cha
           {"modelType", "File"}};
 }
 
+// an empty collection has no value (the AAS schema allows no empty list)
 json collection(const std::string& id_short, const std::string& semantic_id, json elements) {
-  return {{"idShort", id_short},
-          {"semanticId", semantic(semantic_id)},
-          {"value", std::move(elements)},
-          {"modelType", "SubmodelElementCollection"}};
+  json c = {{"idShort", id_short}, {"semanticId", semantic(semantic_id)}, {"modelType", "SubmodelElementCollection"}};
+  if (!elements.empty()) c["value"] = std::move(elements);
+  return c;
 }
 
 // letters, digits, '.', '-' and '_' as they are, anything else '_'
