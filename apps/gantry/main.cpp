@@ -489,6 +489,7 @@ int run_export(const ExportCliOptions& o) {
     idta = gantry::idta_export(model, io);
     if (idta.default_cycle)
       notes.push_back("the scenario has no [cycle]: the IDTA motion files hold the full-stroke cycle");
+    notes.insert(notes.end(), idta.notes.begin(), idta.notes.end());
   }
   if (!o.mjcf.empty()) gantry::write_file_atomically(o.mjcf, mjcf.xml);
   if (!o.idta.empty()) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cctype>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -85,10 +86,34 @@ std::string column_semantic(const Column& c) {
   return s.rfind("https://", 0) == 0 ? s : idta(s);
 }
 
+// the [duty] as the template's UsageProfile, whose three values are whole numbers; null where the
+// scenario gives none or one that is not whole (with a note)
+json usage_profile(const Model& model, std::vector<std::string>& notes) {
+  if (!model.duty) return nullptr;
+  const Duty& d = *model.duty;
+  const double per_minute = d.cycles_per_hour / 60;
+  const auto whole = [](double x) { return x > 0 && x == std::floor(x); };
+  if (!whole(per_minute) || !whole(d.hours_per_day) || !whole(d.days_per_year)) {
+    notes.push_back(fmt::format(
+        "the [duty] ({:g} cycles an hour, {:g} hours a day, {:g} days a year) is not in the submodels: their "
+        "UsageProfile takes whole cycles a minute, hours a day and days a year, all three",
+        d.cycles_per_hour, d.hours_per_day, d.days_per_year));
+    return nullptr;
+  }
+  const std::string cpm = fmt::format("{}", static_cast<long long>(per_minute));
+  const std::string hpd = fmt::format("{}", static_cast<long long>(d.hours_per_day));
+  const std::string dpy = fmt::format("{}", static_cast<long long>(d.days_per_year));
+  return collection("UsageProfile", idta("UsageProfile"),
+                    json::array({property("CyclesPerMinute", idta("CyclesPerMinute"), "xs:integer", &cpm),
+                                 property("OperatingHoursPerDay", idta("OperatingHoursPerDay"), "xs:long", &hpd),
+                                 property("OperatingDaysPerYear", idta("OperatingDaysPerYear"), "xs:long", &dpy)}));
+}
+
 }  // namespace
 
 IdtaExport idta_export(const Model& model, const IdtaOptions& o) {
   IdtaExport out;
+  const json usage = usage_profile(model, out.notes);
   out.default_cycle = !model.cycle;
   const Cycle cycle = model.cycle ? *model.cycle : full_stroke_cycle(model);
   const CyclePlan plan = plan_cycle(model, cycle);
@@ -145,13 +170,14 @@ IdtaExport idta_export(const Model& model, const IdtaOptions& o) {
              collection("ContactInformation",
                         "https://admin-shell.io/zvei/nameplate/1/0/ContactInformations/ContactInformation",
                         json::array())}));
-    const json requirements = collection(
+    json requirements = collection(
         "ApplicationRequirements", idta("ApplicationRequirements"),
         json::array({collection(
             "MotionPattern", idta("MotionPattern"),
             json::array({property("MotionPatternName", idta("MotionPatternName"), "xs:string", &pattern_name),
                          collection("MotionPatternSections", idta("MotionPatternSections"),
                                     json::array({motion_section}))}))}));
+    if (!usage.is_null()) requirements["value"].push_back(usage);
     std::string id;
     for (const char c : model.name + ":" + axis.name)
       id += std::isalnum(static_cast<unsigned char>(c)) || c == ':' || c == '-' || c == '.' ? c : '_';

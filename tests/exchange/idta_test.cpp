@@ -191,5 +191,32 @@ com = ["0 mm", "0 mm", "0 mm"]
   EXPECT_NEAR(std::strtod(first[4].c_str(), nullptr), 10 * 9.81, 1e-12);
 }
 
+// a [duty] in whole cycles a minute, hours a day and days a year is the UsageProfile; another is noted
+TEST(Idta, DutyAsTheUsageProfile) {
+  Model model = load_reference();
+  model.duty = Duty{};
+  model.duty->cycles_per_hour = 120;
+  model.duty->hours_per_day = 16;
+  model.duty->days_per_year = 250;
+  IdtaExport out = idta_export(model, options());
+  EXPECT_TRUE(out.notes.empty());
+  const json req = json::parse(out.axes[0].json).at("submodels").at(0).at("submodelElements").at(1);
+  const json& usage = element(req.at("value"), "UsageProfile", "SubmodelElementCollection", kIdta + "UsageProfile/1/0");
+  EXPECT_EQ(element(usage.at("value"), "CyclesPerMinute", "Property", kIdta + "CyclesPerMinute/1/0").at("value"), "2");
+  EXPECT_EQ(
+      element(usage.at("value"), "OperatingHoursPerDay", "Property", kIdta + "OperatingHoursPerDay/1/0").at("value"),
+      "16");
+  EXPECT_EQ(
+      element(usage.at("value"), "OperatingDaysPerYear", "Property", kIdta + "OperatingDaysPerYear/1/0").at("value"),
+      "250");
+  model.duty->cycles_per_hour = 90;
+  out = idta_export(model, options());
+  ASSERT_EQ(out.notes.size(), 1u);
+  EXPECT_EQ(out.notes[0],
+            "the [duty] (90 cycles an hour, 16 hours a day, 250 days a year) is not in the submodels: their "
+            "UsageProfile takes whole cycles a minute, hours a day and days a year, all three");
+  EXPECT_EQ(out.axes[0].json.find("UsageProfile"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gantry

@@ -32,11 +32,15 @@ struct IdtaAxisFiles {
 struct IdtaExport {
   std::vector<IdtaAxisFiles> axes;  // one pair a axis, in chain order
   bool default_cycle = false;       // the scenario has no [cycle]: the full-stroke cycle was sampled
+  // what the submodels leave out of the scenario: a [duty] that the template's UsageProfile (whole
+  // cycles a minute, hours a day, days a year) cannot hold
+  std::vector<std::string> notes;
 };
 
 // Samples the scenario's cycle (or the full-stroke cycle, full_stroke_cycle) at rate_Hz and writes
-// a submodel and motion file per axis. The files' names are the axis' name ("X.json",
-// "X_motion.csv"), with characters other than letters, digits, '.', '-' and '_' as '_'.
+// a submodel and motion file per axis; a [duty] with cycles_per_hour, hours_per_day and
+// days_per_year in whole cycles a minute, hours and days becomes the UsageProfile. The files' names are the axis' name
+// ("X.json", "X_motion.csv"), with characters other than letters, digits, '.', '-' and '_' as '_'.
 IdtaExport idta_export(const Model& model, const IdtaOptions& options);
 
 }  // namespace gantry
