@@ -665,6 +665,12 @@ TEST_F(CliTest, Help) {
   EXPECT_EQ(top.code, 0);
   EXPECT_NE(top.out.find("loads"), std::string::npos);
   EXPECT_NE(top.out.find("example"), std::string::npos);
+  EXPECT_NE(top.out.find("import"), std::string::npos);
+  EXPECT_NE(top.out.find("export"), std::string::npos);
+  const Result export_help = run("export --help");
+  EXPECT_EQ(export_help.code, 0);
+  for (const char* opt : {"--mjcf", "--idta", "--payload", "--rate"})
+    EXPECT_NE(export_help.out.find(opt), std::string::npos) << opt;
 }
 
 // ---- gantry envelope ----
@@ -1588,4 +1594,83 @@ TEST_F(CliTest, SizeWritesTheBomCsv) {
   const Result bad = run("size " + q("missing.toml") + " --bom " + q("bom2.csv"));
   EXPECT_EQ(bad.code, 2);
   EXPECT_FALSE(fs::exists(file("bom2.csv")));
+}
+
+// gantry import writes a scenario that gantry loads runs on as it is, and again once a placeholder
+// is filled in; what it could not map goes to the standard error
+TEST_F(CliTest, ImportWritesAScenarioThatLoads) {
+  const std::string urdf = shell_quote((kSourceDir / "tests" / "data" / "urdf" / "portal_gantry.urdf").string());
+  const Result r = run("import " + urdf + " -o " + q("portal.toml"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("portal_gantry.urdf:19:3: note: link 'base' rests on the base"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("portal.toml: 3 axes and 4 bodies from "), std::string::npos) << r.err;
+  EXPECT_EQ(run_json("loads " + q("portal.toml") + " --format json").at("rollers").at("leg").size(), 0u);
+  // the first axis' roller uncommented and made a carriage that holds every component
+  std::string text = read_text(file("portal.toml"));
+  const std::string roller = "# [[axis.roller]]\n# name = \"T1\"\n# at = ";
+  const size_t at = text.find(roller);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, roller.size(), "[[axis.roller]]\nname = \"T1\"\nat = ");
+  text.erase(text.find("# radial = ", at), 2);
+  const std::string bilateral = "# bilateral = false";
+  text.replace(text.find(bilateral, at), bilateral.size(),
+               "bilateral = true\naxial = [0, 1, 0]\nmoments = [\"roll\", \"pitch\", \"yaw\"]\n"
+               "moment_stiffness_length = \"10 mm\"");
+  write_text(file("filled.toml"), text);
+  EXPECT_EQ(run_json("loads " + q("filled.toml") + " --format json").at("rollers").at("leg").size(), 1u);
+  // without -o, to the standard output
+  EXPECT_EQ(run("import " + urdf).out, read_text(file("portal.toml")));
+}
+
+TEST_F(CliTest, ImportErrorIsAtTheElementAndWritesNothing) {
+  write_text(file("bad.urdf"), "<robot name=\"r\">\n  <link name=\"base\">\n</robot>\n");
+  const Result r = run("import " + q("bad.urdf") + " -o " + q("out.toml"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            file("bad.urdf").string() + ":3:1: error: XML: Error reading end tag, expected a well-formed URDF\n");
+  EXPECT_FALSE(fs::exists(file("out.toml")));
+}
+
+// gantry export --mjcf writes the model (tests/exchange/mjcf_test.cpp loads it in MuJoCo) and says
+// what it leaves out
+TEST_F(CliTest, ExportMjcfWritesTheModel) {
+  const Result r = run("export --mjcf " + q("fp4.xml"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "note: the guides' friction (0.01) is not in the MJCF: its drive forces are without it, as gantry's drive "
+            "forces are (friction_N apart)\n");
+  const std::string xml = read_text(file("fp4.xml"));
+  EXPECT_NE(xml.find("<joint name=\"C\" type=\"hinge\" pos=\"0.52 1.6 -1.3\" axis=\"0 0 1\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<body name=\"object\""), std::string::npos);
+  const Result off = run("export --mjcf " + q("off.xml") + " --payload off");
+  EXPECT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(read_text(file("off.xml")).find("<body name=\"object\""), std::string::npos);
+  const Result nothing = run("export");
+  EXPECT_EQ(nothing.code, 2);
+  EXPECT_EQ(nothing.err, "gantry export: error: nothing to write, expected --mjcf FILE or --idta DIR\n");
+  const Result bad = run("export --mjcf " + q("bad.xml") + " " + q("missing.toml"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(file("bad.xml")));
+}
+
+// gantry export --idta DIR writes each axis' IDTA 02021 submodel and motion file
+// (tests/exchange/idta_test.cpp checks their contents), dated now
+TEST_F(CliTest, ExportIdtaWritesASubmodelAndMotionFilePerAxis) {
+  const Result r = run("export --idta " + q("idta") + " --rate 100Hz");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  for (const std::string axis : {"X", "Y", "Z", "C"}) {
+    const json j = json::parse(read_text(file("idta") / (axis + ".json")));
+    const json& sm = j.at("submodels").at(0);
+    EXPECT_EQ(sm.at("idShort"), "PowerDriveTrainSizing");
+    const std::string date = sm.at("submodelElements").at(0).at("value").at(5).at("value");
+    EXPECT_EQ(date.size(), 20u) << date;  // 2026-12-22T08:00:00Z
+    EXPECT_EQ(date.substr(10, 1) + date.substr(19), "TZ") << date;
+    EXPECT_EQ(read_text(file("idta") / (axis + "_motion.csv")).substr(0, 9), "Time [s];");
+  }
+  const Result bad = run("export --idta " + q("idta2") + " --rate 0Hz");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(file("idta2")));
 }
