@@ -90,6 +90,7 @@ std::optional<Unit> column_unit(const char* dimension) {
   if (d == "voltage") return Unit{"V", 1};
   if (d == "capacitance") return Unit{"uF", 1e6};
   if (d == "power") return Unit{"W", 1};
+  if (d == "resistance") return Unit{"ohm", 1};
   return std::nullopt;
 }
 

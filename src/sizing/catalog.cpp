@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -102,7 +103,15 @@ const std::map<std::string, std::vector<CatalogColumnSpec>>& schema() {
         {"torque_constant", "torque_constant", false, "k_T"},
         {"holding_torque", "moment", false, "brake holding torque, 0 or empty without a brake"},
         {"rated_speed", "angular_velocity", false, "rated speed"},
+        {"winding_resistance", "resistance", false, "winding resistance line to line (at 20 C), for the copper losses"},
         {"mass", "mass", false, "mass of the motor (with its brake where the row has one)"},
+        {"source", "text", true, "where the values come from, or 'illustrative'"}}},
+      {"motor_curves",
+       {{"id", "text", true, "the motor's designation, as in a motors catalog; one row per speed point"},
+        {"speed", "angular_velocity", true, "motor speed of the point"},
+        {"peak_torque", "moment", true, "peak (intermittent) torque the motor gives at that speed"},
+        {"continuous_torque", "moment", true, "continuous torque the motor gives at that speed"},
+        {"dc_link_voltage", "voltage", true, "DC-link (or supply) voltage the curves are stated at"},
         {"source", "text", true, "where the values come from, or 'illustrative'"}}},
       {"encoders",
        {{"id", "text", true, "designation"},
@@ -138,6 +147,7 @@ std::optional<Dimension> dimension_named(std::string_view name) {
   if (name == "voltage") return dim::voltage;
   if (name == "capacitance") return dim::capacitance;
   if (name == "power") return dim::power;
+  if (name == "resistance") return dim::resistance;
   if (name == "torque_constant") return Dimension{{2, 1, -2, 0, -1}};
   return std::nullopt;  // "number" and "text"
 }
@@ -279,6 +289,27 @@ double number_in(const Cell& cell, const Column& col) {
   return v * col.scale;
 }
 
+// A torque-speed point of motor_curves.csv: its speed not repeated for its motor, its torques
+// >= 0 with the peak at least the continuous one, its voltage that of the motor's other rows.
+void check_curve_row(const CatalogRow& r, const Catalog& cat, const SourcePosition& at) {
+  const double w = r.number.at("speed"), pk = r.number.at("peak_torque"), ct = r.number.at("continuous_torque");
+  const double u = r.number.at("dc_link_voltage");
+  if (w < 0 || ct < 0 || pk < ct)
+    throw InputError(at, fmt::format("motor '{}': speed {:g} rpm, peak {:g} N*m, continuous {:g} N*m, expected a "
+                                     "speed >= 0 and peak >= continuous >= 0",
+                                     r.id, w * 30 / std::numbers::pi, pk, ct));
+  for (const CatalogRow& seen : cat.rows) {
+    if (seen.id != r.id) continue;
+    if (seen.number.at("speed") == w)
+      throw InputError(at, fmt::format("motor '{}': speed {:g} rpm appears twice (first at line {}), expected one row "
+                                       "per speed point",
+                                       r.id, w * 30 / std::numbers::pi, seen.source.line));
+    if (seen.number.at("dc_link_voltage") != u)
+      throw InputError(at, fmt::format("motor '{}': dc_link_voltage {:g} V, expected the {:g} V of its row at line {}",
+                                       r.id, u, seen.number.at("dc_link_voltage"), seen.source.line));
+  }
+}
+
 }  // namespace
 
 const CatalogRow* Catalog::find(const std::string& id) const {
@@ -348,9 +379,13 @@ Catalog read_catalog(std::string_view text, const std::string& file, const std::
     }
     out.id = out.text["id"];
     if (out.id.empty()) throw InputError(row.front().at, "the id is empty, expected the component's designation");
-    if (const CatalogRow* seen = cat.find(out.id))
+    if (kind == "motor_curves") {
+      // several rows per motor, one per speed point: the speed is what must not repeat
+      check_curve_row(out, cat, row.front().at);
+    } else if (const CatalogRow* seen = cat.find(out.id)) {
       throw InputError(row.front().at, fmt::format("id '{}' appears twice (first at line {}), expected unique ids",
                                                    out.id, seen->source.line));
+    }
     if (out.text.count("source") && out.text["source"].empty())
       throw InputError(row.back().at, "the source is empty, expected where the values come from, or 'illustrative'");
     if (kind == "belts" && out.number.count("permissible_pull") == out.number.count("tooth_shear"))

@@ -59,7 +59,14 @@ void add_catalog_dir(CatalogSet& set, const std::string& dir) {
     user.kind = kind;
     Catalog& into = set.catalogs[name];
     if (into.kind.empty()) into = Catalog{kind, f.string(), {}};
+    // a motor's curve is all its rows: the user's points of a motor replace the shipped ones
+    if (kind == "motor_curves")
+      std::erase_if(into.rows, [&](const CatalogRow& r) { return user.find(r.id) != nullptr; });
     for (CatalogRow& row : user.rows) {
+      if (kind == "motor_curves") {
+        into.rows.push_back(std::move(row));
+        continue;
+      }
       const auto same =
           std::find_if(into.rows.begin(), into.rows.end(), [&](const CatalogRow& r) { return r.id == row.id; });
       if (same != into.rows.end())

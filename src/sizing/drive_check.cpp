@@ -114,23 +114,43 @@ struct DriveColumns {
   std::vector<int> history, envelope;  // per drive modelled apart (one for an equal share)
   double scale = 1;
 };
-DriveColumns drive_columns(const Model& model, int k, const Envelope& env, const LoadHistory& history) {
+// the history's half of drive_columns, for what needs no envelope
+DriveColumns history_columns(const Model& model, int k, const LoadHistory& history) {
   const Axis& axis = model.axes[k];
   DriveColumns c;
   if (drives_apart(axis)) {
-    for (int i = 0; i < axis.drive.count; ++i) {
+    for (int i = 0; i < axis.drive.count; ++i)
       c.history.push_back(find_quantity(history.quantities, QuantityKind::drive_share, k, i));
-      c.envelope.push_back(find_quantity(env.quantities, QuantityKind::drive_share, k, i));
-    }
   } else {
     c.history.push_back(find_quantity(history.quantities, QuantityKind::drive, k));
-    c.envelope.push_back(find_quantity(env.quantities, QuantityKind::drive, k));
     c.scale = 1.0 / axis.drive.count;
   }
-  for (size_t i = 0; i < c.history.size(); ++i)
-    GANTRY_THROW_UNLESS(c.history[i] >= 0 && c.envelope[i] >= 0,
-                        "the envelope and history must be those of this model");
+  for (const int h : c.history) GANTRY_THROW_UNLESS(h >= 0, "the history must be that of this model");
   return c;
+}
+
+DriveColumns drive_columns(const Model& model, int k, const Envelope& env, const LoadHistory& history) {
+  DriveColumns c = history_columns(model, k, history);
+  const bool apart = drives_apart(model.axes[k]);
+  for (int i = 0; i < static_cast<int>(c.history.size()); ++i)
+    c.envelope.push_back(apart ? find_quantity(env.quantities, QuantityKind::drive_share, k, i)
+                               : find_quantity(env.quantities, QuantityKind::drive, k));
+  for (const int e : c.envelope) GANTRY_THROW_UNLESS(e >= 0, "the envelope and history must be those of this model");
+  return c;
+}
+
+// one drive's feed load at sample i of the history: its column's load (times `scale`) plus its
+// share of the guide friction against the motion, on a linear axis
+double feed_load(const Model& model, int k, const LoadHistory& h, size_t i, int column, double scale) {
+  const Axis& axis = model.axes[k];
+  const size_t n = model.axes.size(), at = i * n + static_cast<size_t>(k);
+  const double v = h.v[at];
+  const double friction = axis.kind == AxisKind::linear ? (v > 0   ? 1
+                                                           : v < 0 ? -1
+                                                                   : 0) *
+                                                              h.friction[at] / axis.drive.count
+                                                        : 0.0;
+  return h.values[i * h.quantities.size() + static_cast<size_t>(column)] * scale + friction;
 }
 
 // the drive (of DriveColumns') with the largest envelope extreme, and that extreme
@@ -178,10 +198,29 @@ double reachable_acceleration(const Model& model, int k, const DriveTrainSpec& s
 
 }  // namespace
 
+MotorSamples motor_samples(const Model& model, int k, const DriveTrainSpec& spec, const LoadHistory& history) {
+  GANTRY_THROW_UNLESS(k >= 0 && k < model.n_axes(), "no such axis");
+  const size_t n = model.axes.size(), ns = history.t.size();
+  GANTRY_THROW_UNLESS(history.v.size() == ns * n && history.friction.size() == ns * n,
+                      "the history must be that of this model's cycle");
+  const DriveColumns columns = history_columns(model, k, history);
+  const Transmission t = transmission_of(model.axes[k], spec);
+  MotorSamples out;
+  out.speed.resize(ns);
+  out.torque.assign(columns.history.size(), std::vector<double>(ns));
+  for (size_t i = 0; i < ns; ++i) {
+    const double v = history.v[i * n + k], a = history.a[i * n + k];
+    out.speed[i] = motor_speed(v, t);
+    for (size_t dr = 0; dr < columns.history.size(); ++dr)
+      out.torque[dr][i] =
+          drive_demand(model, k, spec, feed_load(model, k, history, i, columns.history[dr], columns.scale), v, a)
+              .motor_torque;
+  }
+  return out;
+}
+
 DriveScreen drive_screen(const Model& model, int k, const Envelope& envelope, const LoadHistory& history) {
-  const Axis& axis = model.axes[k];
-  const bool linear = axis.kind == AxisKind::linear;
-  const size_t n = model.axes.size(), ns = history.t.size(), nq = history.quantities.size();
+  const size_t n = model.axes.size(), ns = history.t.size();
   GANTRY_THROW_UNLESS(ns >= 2 && history.v.size() == ns * n, "the history must be that of this model's cycle");
   const DriveColumns columns = drive_columns(model, k, envelope, history);
   const size_t nd = columns.history.size();
@@ -191,17 +230,12 @@ DriveScreen drive_screen(const Model& model, int k, const Envelope& envelope, co
   double peak_load = 0;
   for (size_t i = 0; i < ns; ++i) {
     const double v = history.v[i * n + k], a = history.a[i * n + k];
-    const double friction = linear ? (v > 0   ? 1
-                                      : v < 0 ? -1
-                                              : 0) *
-                                         history.friction[i * n + k] / axis.drive.count
-                                   : 0.0;
     // the trapezoid rule's weight of sample i
     const double w =
         0.5 * ((i > 0 ? history.t[i] - history.t[i - 1] : 0) + (i + 1 < ns ? history.t[i + 1] - history.t[i] : 0));
     s.speed_max = std::max(s.speed_max, std::abs(v));
     for (size_t dr = 0; dr < nd; ++dr) {
-      const double load = history.values[i * nq + static_cast<size_t>(columns.history[dr])] * columns.scale + friction;
+      const double load = feed_load(model, k, history, i, columns.history[dr], columns.scale);
       peak_load = std::max(peak_load, std::abs(load));
       DriveScreen::Regime& r = load * v >= 0 ? s.driving[dr] : s.braking[dr];
       r.load.push_back(load), r.accel.push_back(a);
@@ -495,7 +529,7 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   GANTRY_THROW_UNLESS(spec.gearbox.ratio > 0 && spec.motor.peak_torque > 0 && spec.motor.rated_torque > 0 &&
                           spec.motor.max_speed > 0 && spec.motor.inertia > 0,
                       "the gearbox ratio and the motor's torques, speed and inertia must be > 0");
-  const size_t n = model.axes.size(), ns = history.t.size(), nq = history.quantities.size();
+  const size_t n = model.axes.size(), ns = history.t.size();
   GANTRY_THROW_UNLESS(ns >= 2 && history.v.size() == ns * n && history.friction.size() == ns * n,
                       "the history must be that of this model's cycle");
   const DriveColumns columns = drive_columns(model, k, envelope, history);
@@ -504,7 +538,6 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
       spec.pinion ? pinion_pitch_diameter(spec.pinion->module, spec.pinion->teeth, spec.pinion->helix_angle) : 0;
   const double i_g = spec.gearbox.ratio;
   const Transmission t = transmission_of(axis, spec);
-  const double count = axis.drive.count;
 
   // each drive's motor torque at every sample (one series where the drives share equally); the
   // feed load adds its share of the guide friction against the motion. Each check takes the
@@ -516,11 +549,10 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   size_t i_T = 0, i_load = 0;
   for (size_t i = 0; i < ns; ++i) {
     const double v = history.v[i * n + k], a = history.a[i * n + k];
-    const double friction = linear ? (v > 0 ? 1 : v < 0 ? -1 : 0) * history.friction[i * n + k] / count : 0.0;
     speed[i] = motor_speed(v, t);
     peak_speed = std::max(peak_speed, std::abs(speed[i]));
     for (size_t dr = 0; dr < nd; ++dr) {
-      const double load = history.values[i * nq + static_cast<size_t>(columns.history[dr])] * columns.scale + friction;
+      const double load = feed_load(model, k, history, i, columns.history[dr], columns.scale);
       feed[dr][i] = load;
       torque[dr][i] = drive_demand(model, k, spec, load, v, a).motor_torque;
       if (std::abs(torque[dr][i]) > peak_T) peak_T = std::abs(torque[dr][i]), i_T = i;
@@ -586,6 +618,12 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
   rms.note = fmt::format("over the {:.3g} s cycle", plan.duration);
   motor.checks.push_back(rms);
   motor.checks.push_back(upper("speed_rpm", peak_speed * kRpm, spec.motor.max_speed * kRpm, "rpm"));
+  // the operating points against the torque-speed curves, where the motor has them
+  size_t i_curve = 0;
+  for (ComponentCheck& c : motor_curve_checks(spec.motor.curve, history.t, torque, speed, &i_curve)) {
+    if (c.check == "curve_peak") c.governing = state_at(history, n, i_curve);
+    motor.checks.push_back(std::move(c));
+  }
   const double J_load = reflected_inertia(moved_inertia(model, k), t) + t.inertia_at_motor;
   ComponentCheck ratio = upper("inertia_ratio", J_load / spec.motor.inertia, spec.inertia_ratio_max, "");
   ratio.note = spec.screw  ? "load, screw and gearbox inertia at the motor shaft over the rotor's"

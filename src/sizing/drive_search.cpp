@@ -22,14 +22,19 @@ double value(const CatalogRow& row, const std::string& column) {
 
 }  // namespace
 
-MotorRating motor_rating(const CatalogRow& row) {
-  return {row.id,
-          value(row, "rated_torque"),
-          value(row, "peak_torque"),
-          value(row, "max_speed"),
-          value(row, "inertia"),
-          row.get("torque_constant").value_or(0.0),
-          row.get("holding_torque").value_or(0.0)};
+MotorRating motor_rating(const CatalogRow& row, const MotorCurves* curves) {
+  MotorRating m{row.id,
+                value(row, "rated_torque"),
+                value(row, "peak_torque"),
+                value(row, "max_speed"),
+                value(row, "inertia"),
+                row.get("torque_constant").value_or(0.0),
+                row.get("holding_torque").value_or(0.0),
+                row.get("winding_resistance").value_or(0.0),
+                {}};
+  if (curves)
+    if (const auto it = curves->find(row.id); it != curves->end()) m.curve = it->second;
+  return m;
 }
 
 GearboxRating gearbox_rating(const CatalogRow& row) {
@@ -106,7 +111,8 @@ namespace {
 template <class Take>
 void for_each_combination(const Model& model, int k, const DriveTrainSpec& base, const Catalog& motors,
                           const Catalog& gearboxes, const Catalog* racks, const Envelope& envelope,
-                          const CyclePlan& plan, const LoadHistory& history, bool passing_only, bool prune, Take take,
+                          const CyclePlan& plan, const LoadHistory& history, bool passing_only, bool prune,
+                          const MotorCurves* curves, Take take,
                           const std::function<bool(const CatalogRow&)>& stop_before = {}) {
   GANTRY_THROW_UNLESS(k >= 0 && k < model.n_axes(), "no such axis");
   // a screw or belt axis keeps its screw or belt; a rack axis searches the racks too
@@ -122,7 +128,7 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
     for (const CatalogRow& g : gearboxes.rows)
       for (size_t r = 0; r < n_racks; ++r) {
         DriveTrainSpec s = base;
-        s.motor = motor_rating(m);
+        s.motor = motor_rating(m, curves);
         s.gearbox = gearbox_rating(g);
         s.pinion = linear ? std::optional<PinionRating>(pinion_rating(racks->rows[r], factors)) : std::nullopt;
         if (passing_only && prune && train_top_speed(model, k, s) < model.axes[k].v_max) continue;
@@ -150,7 +156,8 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
 std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const DriveTrainSpec& base,
                                                 const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                 const Envelope& envelope, const CyclePlan& plan,
-                                                const LoadHistory& history, int top, bool prune) {
+                                                const LoadHistory& history, int top, bool prune,
+                                                const MotorCurves* curves) {
   std::vector<DriveCandidate> passing;
   std::vector<double> rated;  // of each passing candidate's motor, for the ranking
   // Pruned with a `top`, the motors go smallest rated torque first, and the search stops before a
@@ -169,7 +176,7 @@ std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const
     return m.get("rated_torque").value_or(0) > r[static_cast<size_t>(top - 1)];
   };
   for_each_combination(
-      model, k, base, early ? by_torque : motors, gearboxes, racks, envelope, plan, history, true, prune,
+      model, k, base, early ? by_torque : motors, gearboxes, racks, envelope, plan, history, true, prune, curves,
       [&](DriveCandidate c, bool pass, double rated_torque) {
         if (!pass) return;
         passing.push_back(std::move(c));
@@ -193,9 +200,9 @@ std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const
 std::optional<DriveCandidate> closest_drive_train(const Model& model, int k, const DriveTrainSpec& base,
                                                   const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                   const Envelope& envelope, const CyclePlan& plan,
-                                                  const LoadHistory& history) {
+                                                  const LoadHistory& history, const MotorCurves* curves) {
   std::optional<DriveCandidate> best;
-  for_each_combination(model, k, base, motors, gearboxes, racks, envelope, plan, history, false, false,
+  for_each_combination(model, k, base, motors, gearboxes, racks, envelope, plan, history, false, false, curves,
                        [&](DriveCandidate c, bool, double) {
                          if (!best || c.margin > best->margin) best = std::move(c);
                        });

@@ -243,6 +243,9 @@ std::optional<DriveTrainSpec> size_drive(const Model& model, int k, const Catalo
   const bool linear = axis.kind == AxisKind::linear && !c.screw && !c.belt;
   const DriveTrainSpec base = base_spec(model, k, catalogs);
   const RackRating factors = linear ? base.pinion->rack : RackRating{};
+  // the catalogs' torque-speed curves, for catalog motors only (an inline motor gives none)
+  const MotorCurves curve_set = motor_curves(catalogs);
+  const MotorCurves* curves = c.motor && c.motor->ratings ? nullptr : &curve_set;
   if (base.screw) {
     // which inertia the screw brings to the motor
     const ScrewRating& s = *base.screw;
@@ -276,7 +279,7 @@ std::optional<DriveTrainSpec> size_drive(const Model& model, int k, const Catalo
   const bool all_named = c.motor && c.gearbox && (!linear || c.pinion);
   if (!all_named) {
     out.candidates = search_drive_trains(model, k, base, motors, gearboxes, linear ? &racks : nullptr, env, plan,
-                                         history, options.top);
+                                         history, options.top, true, curves);
     out.notes.push_back(fmt::format(
         "drive train: {} of the motor x gearbox{} combinations pass (ranked by the smallest rated torque, then the "
         "margin){}",
@@ -284,15 +287,15 @@ std::optional<DriveTrainSpec> size_drive(const Model& model, int k, const Catalo
         c.motor || c.gearbox || c.pinion ? "; the named components fixed" : ""));
   }
   const std::optional<DriveCandidate> chosen =
-      !out.candidates.empty()
-          ? std::optional<DriveCandidate>(out.candidates.front())
-          : closest_drive_train(model, k, base, motors, gearboxes, linear ? &racks : nullptr, env, plan, history);
+      !out.candidates.empty() ? std::optional<DriveCandidate>(out.candidates.front())
+                              : closest_drive_train(model, k, base, motors, gearboxes, linear ? &racks : nullptr, env,
+                                                    plan, history, curves);
   if (!chosen) return std::nullopt;
   if (!all_named && out.candidates.empty())
     out.notes.push_back(fmt::format("drive train: none passes; the closest ({} / {}{}) is shown", chosen->motor,
                                     chosen->gearbox, linear ? " / " + chosen->pinion : ""));
   DriveTrainSpec spec = base;
-  spec.motor = motor_rating(*motors.find(chosen->motor));
+  spec.motor = motor_rating(*motors.find(chosen->motor), curves);
   spec.gearbox = gearbox_rating(*gearboxes.find(chosen->gearbox));
   if (linear) spec.pinion = pinion_rating(*racks.find(chosen->pinion), factors);
   choose_encoder_and_drive(model, k, spec, c.encoder.has_value(), c.servo_drive.has_value(), catalogs, env, plan,
@@ -310,7 +313,8 @@ std::optional<DriveTrainSpec> named_drive_train(const Model& model, int k, const
   const bool linear = axis.kind == AxisKind::linear && !c.screw && !c.belt;
   if (!c.motor || !c.gearbox || (linear && !c.pinion)) return std::nullopt;
   DriveTrainSpec spec = base_spec(model, k, catalogs);
-  spec.motor = motor_rating(resolve_component(*c.motor, catalogs));
+  const MotorCurves curves = motor_curves(catalogs);
+  spec.motor = motor_rating(resolve_component(*c.motor, catalogs), c.motor->ratings ? nullptr : &curves);
   spec.gearbox = gearbox_rating(resolve_component(*c.gearbox, catalogs));
   if (linear) spec.pinion = pinion_rating(resolve_component(*c.pinion, catalogs), spec.pinion->rack);
   return spec;

@@ -122,7 +122,7 @@ TEST(Catalog, EveryMistakeNamesItsCell) {
             "c.csv:2:1: error: a belt rates its pull by 'permissible_pull' or by 'tooth_shear', expected one of them");
   EXPECT_EQ(error_of("id\n", "widgets"),
             "c.csv: error: unknown catalog kind 'widgets', expected a file named after one of: belts, "
-            "cam_followers, carriages, encoders, gearboxes, motors, racks, screws, servo_drives");
+            "cam_followers, carriages, encoders, gearboxes, motor_curves, motors, racks, screws, servo_drives");
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ inline constexpr Dimension stiffness{{0, 1, -2, 0, 0}};  // N/m
 inline constexpr Dimension current{{0, 0, 0, 0, 1}};
 inline constexpr Dimension voltage{{2, 1, -3, 0, -1}};
 inline constexpr Dimension capacitance{{-2, -1, 4, 0, 2}};  // F = A*s/V
+inline constexpr Dimension resistance{{2, 1, -3, 0, -2}};   // ohm = V/A
 inline constexpr Dimension power{{2, 1, -3, 0, 0}};
 inline constexpr Dimension energy{{2, 1, -2, 0, 0}};              // J, the dimension of a moment
 inline constexpr Dimension pressure{{-1, 1, -2, 0, 0}};           // Pa: a modulus

@@ -11,6 +11,7 @@
 #include "gantry/sizing/braking.hpp"
 #include "gantry/sizing/drive_train.hpp"
 #include "gantry/sizing/guide_check.hpp"
+#include "gantry/sizing/motor_curve.hpp"
 
 namespace gantry {
 
@@ -36,6 +37,8 @@ struct MotorRating {
   double inertia = 0;                        // [kg*m^2]
   double torque_constant = 0;                // [N*m/A], 0: not given
   double holding_torque = 0;                 // of its brake, 0: none [N*m]
+  double winding_resistance = 0;             // line to line [ohm], 0: not given
+  MotorCurve curve;                          // its torque-speed curves, empty: none (motor_curves.csv)
 };
 
 struct DriveTrainSpec {
@@ -60,6 +63,15 @@ struct DriveTrainSpec {
 std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const DriveTrainSpec& spec,
                                                 const Envelope& envelope, const CyclePlan& plan,
                                                 const LoadHistory& history);
+
+// The motor's speed and torque at every sample of the history, as check_drive_train takes them:
+// the feed load per drive (the drive's share, friction against the motion included) through
+// drive_demand, one torque series per drive modelled apart (one where the drives share equally).
+struct MotorSamples {
+  std::vector<double> speed;                // [rad/s] at each sample
+  std::vector<std::vector<double>> torque;  // per drive column, at each sample [N*m]
+};
+MotorSamples motor_samples(const Model& model, int k, const DriveTrainSpec& spec, const LoadHistory& history);
 
 // The top speed the train allows at the axis (the motor's or the gearbox input's limit, whichever
 // is lower, through the transmission) [m/s or rad/s]: check_drive_train's v_max_reachable, which

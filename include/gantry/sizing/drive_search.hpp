@@ -13,8 +13,9 @@
 namespace gantry {
 
 // Catalog rows as ratings (the columns of docs/catalogs.md). The rack's ATLANTA factors, which a
-// catalog row does not hold, come from `factors` (its table_force is replaced by the row's).
-MotorRating motor_rating(const CatalogRow& row);
+// catalog row does not hold, come from `factors` (its table_force is replaced by the row's). A
+// motor takes its torque-speed curves from `curves` where they hold its id.
+MotorRating motor_rating(const CatalogRow& row, const MotorCurves* curves = nullptr);
 GearboxRating gearbox_rating(const CatalogRow& row);
 PinionRating pinion_rating(const CatalogRow& row, const RackRating& factors);
 // a screws row's ratings (efficiency 0.9 and back efficiency the forward one where the row gives
@@ -46,13 +47,14 @@ struct DriveCandidate {
 std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const DriveTrainSpec& base,
                                                 const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                 const Envelope& envelope, const CyclePlan& plan,
-                                                const LoadHistory& history, int top, bool prune = true);
+                                                const LoadHistory& history, int top, bool prune = true,
+                                                const MotorCurves* curves = nullptr);
 
 // The combination that comes closest to passing (the largest smallest margin, negative when it
 // fails), to show why a search found none; nullopt when a catalog is empty.
 std::optional<DriveCandidate> closest_drive_train(const Model& model, int k, const DriveTrainSpec& base,
                                                   const Catalog& motors, const Catalog& gearboxes, const Catalog* racks,
                                                   const Envelope& envelope, const CyclePlan& plan,
-                                                  const LoadHistory& history);
+                                                  const LoadHistory& history, const MotorCurves* curves = nullptr);
 
 }  // namespace gantry
