@@ -102,6 +102,7 @@ add_library(gantry_loads
   src/sizing/guide_rule.cpp
   src/sizing/braking.cpp
   src/sizing/motor_curve.cpp
+  src/sizing/motor_cycle.cpp
   src/sizing/drive_check.cpp
   src/sizing/drive_search.cpp
   src/sizing/catalog_set.cpp

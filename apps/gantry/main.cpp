@@ -202,15 +202,20 @@ int run_cycle(const CycleCliOptions& o) {
   const double rate = parse_rate(o.rate, "gantry cycle");
   const gantry::CyclePlan plan = gantry::plan_cycle(model);
   const gantry::LoadHistory history = gantry::compute_load_history(model, plan, rate);
-  const std::vector<std::string> drive_warnings =
-      names_components(model) ? gantry::drive_limit_warnings(model, catalogs_for(o.catalog), history)
-                              : std::vector<std::string>{};
+  std::vector<std::string> drive_warnings;
+  std::vector<gantry::MotorCycle> motors;  // the axes whose drive train is named
+  if (names_components(model)) {
+    const gantry::CatalogSet catalogs = catalogs_for(o.catalog);
+    drive_warnings = gantry::drive_limit_warnings(model, catalogs, history);
+    motors = gantry::motor_cycle(model, catalogs, history);
+  }
   const std::string summary = gantry::format_cycle_summary(model, plan, history);
   if (o.summary) {
-    emit(o.format.empty() ? summary : gantry::format_cycle_summary(model, plan, history, format_of(o.format)),
+    emit(o.format.empty() ? summary : gantry::format_cycle_summary(model, plan, history, format_of(o.format), motors),
          o.output);
   } else {
-    emit(gantry::format_history(model, plan, history, rate, format_of(o.format.empty() ? "csv" : o.format)), o.output);
+    emit(gantry::format_history(model, plan, history, rate, format_of(o.format.empty() ? "csv" : o.format), motors),
+         o.output);
     // the summary goes where it does not mix with the history
     (o.output.empty() ? std::cerr : std::cout) << summary;
   }

@@ -35,6 +35,7 @@
 #include "gantry/sizing/guide_check.hpp"
 #include "gantry/sizing/life.hpp"
 #include "gantry/sizing/motor_curve.hpp"
+#include "gantry/sizing/motor_cycle.hpp"
 #include "gantry/sizing/part_masses.hpp"
 #include "gantry/sizing/size_robot.hpp"
 #include "gantry/sizing/verdict.hpp"

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace gantry {
 namespace {
@@ -15,7 +16,7 @@ struct Column {
   std::vector<double> data;
 };
 
-std::vector<Column> columns(const Model& model, const LoadHistory& h) {
+std::vector<Column> columns(const Model& model, const LoadHistory& h, const std::vector<MotorCycle>& motors) {
   const size_t n = model.axes.size(), ns = h.t.size(), nq = h.quantities.size();
   std::vector<Column> cols;
   cols.push_back({"t_s", h.t});
@@ -42,7 +43,43 @@ std::vector<Column> columns(const Model& model, const LoadHistory& h) {
     for (size_t i = 0; i < ns; ++i) c.data.push_back(h.values[i * nq + j]);
     cols.push_back(c);
   }
+  // the motors: speed in rpm as its key says, the rest in SI
+  for (const MotorCycle& m : motors) {
+    const std::string prefix = "motors." + model.axes[static_cast<size_t>(m.axis)].name + ".";
+    Column rpm{prefix + "speed_rpm", {}};
+    for (const double w : m.speed) rpm.data.push_back(w * 30 / std::numbers::pi);
+    cols.push_back(rpm);
+    cols.push_back({prefix + "torque_Nm", m.torque});
+    if (!m.current.empty()) cols.push_back({prefix + "current_A", m.current});
+    cols.push_back({prefix + "power_W", m.power});
+  }
   return cols;
+}
+
+// energy_J.<axis>: {motor, drives, mechanical, returned, copper_loss (null without k_T and the
+// winding resistance), friction, drawn}; energy_kWh_per_year: {total, axes.<axis>, cycles_per_year,
+// basis}, null without [duty] hours_per_day and days_per_year
+void add_energy(json& out, const Model& model, const CyclePlan& plan, const std::vector<MotorCycle>& motors) {
+  if (motors.empty()) return;
+  json energy = json::object(), per_axis = json::object();
+  const std::optional<YearlyEnergy> year = yearly_energy(model, plan.duration, motors);
+  for (const MotorCycle& m : motors) {
+    const std::string& a = model.axes[static_cast<size_t>(m.axis)].name;
+    energy[a] = {{"motor", m.motor},
+                 {"drives", m.drives},
+                 {"mechanical", m.energy.mechanical},
+                 {"returned", m.energy.returned},
+                 {"copper_loss", m.energy.copper ? json(*m.energy.copper) : json(nullptr)},
+                 {"friction", m.energy.friction},
+                 {"drawn", m.energy.drawn()}};
+    if (year) per_axis[a] = m.energy.drawn() * year->cycles_per_year / 3.6e6;
+  }
+  out["energy_J"] = energy;
+  out["energy_kWh_per_year"] = year ? json{{"total", year->kWh},
+                                           {"axes", per_axis},
+                                           {"cycles_per_year", year->cycles_per_year},
+                                           {"basis", year->basis}}
+                                    : json(nullptr);
 }
 
 json summary_json(const LoadHistory& h) {
@@ -66,18 +103,17 @@ json summary_json(const LoadHistory& h) {
 }  // namespace
 
 std::string format_history(const Model& model, const CyclePlan& plan, const LoadHistory& h, double rate_Hz,
-                           Format format) {
-  const std::vector<Column> cols = columns(model, h);
+                           Format format, const std::vector<MotorCycle>& motors) {
+  const std::vector<Column> cols = columns(model, h, motors);
   if (format == Format::json) {
     json hist = json::object();
     json names = json::array();
     for (const Column& c : cols) hist[c.name] = c.data, names.push_back(c.name);
-    return json{{"scenario", model.name}, {"cycle_time_s", plan.duration},
-                {"rate_Hz", rate_Hz},     {"samples", h.t.size()},
-                {"columns", names},       {"summary", summary_json(h)},
-                {"warnings", h.warnings}, {"history", hist}}
-               .dump(1) +
-           "\n";
+    json out{
+        {"scenario", model.name}, {"cycle_time_s", plan.duration}, {"rate_Hz", rate_Hz},     {"samples", h.t.size()},
+        {"columns", names},       {"summary", summary_json(h)},    {"warnings", h.warnings}, {"history", hist}};
+    add_energy(out, model, plan, motors);
+    return out.dump(1) + "\n";
   }
   std::string out;
   for (size_t c = 0; c < cols.size(); ++c) out += (c ? "," : "") + cols[c].name;
@@ -167,7 +203,8 @@ json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
-std::string format_cycle_summary(const Model& model, const CyclePlan& plan, const LoadHistory& h, Format format) {
+std::string format_cycle_summary(const Model& model, const CyclePlan& plan, const LoadHistory& h, Format format,
+                                 const std::vector<MotorCycle>& motors) {
   if (format == Format::table) return format_cycle_summary(model, plan, h);
   const std::vector<SummaryRow> rows = summary_rows(model, h);
   if (format == Format::csv) {
@@ -189,10 +226,10 @@ std::string format_cycle_summary(const Model& model, const CyclePlan& plan, cons
       j["travel_mean" + u] = finite_or_null(r.travel_mean);
     quantities[r.q->name] = j;
   }
-  return json{{"scenario", model.name}, {"moves", plan.steps.size()}, {"cycle_time_s", plan.duration},
-              {"samples", h.t.size()},  {"quantities", quantities},   {"warnings", h.warnings}}
-             .dump(2) +
-         "\n";
+  json out{{"scenario", model.name}, {"moves", plan.steps.size()}, {"cycle_time_s", plan.duration},
+           {"samples", h.t.size()},  {"quantities", quantities},   {"warnings", h.warnings}};
+  add_energy(out, model, plan, motors);
+  return out.dump(2) + "\n";
 }
 
 }  // namespace gantry

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "sizing/sizing_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -1111,6 +1113,54 @@ TEST_F(CliTest, SizeFailsANamedCheckWithExitCodeOne) {
   EXPECT_EQ(rest.err.find("the acceleration"), std::string::npos) << rest.err;
   const Result cycle = run("cycle " + scenario + " --summary");
   EXPECT_NE(cycle.err.find("warning: axis 'Y': the acceleration"), std::string::npos) << cycle.err;
+}
+
+// gantry cycle with a named drive train: the motor's columns and the cycle's energy. On
+// drive_check_test's 100 kg slide (tests/sizing/motor_cycle_test.cpp by hand): 2.4 N*m and 4 A
+// while speeding up, 480 J in, 480 J back, 96 J of copper in 2 ohm, 38.4 kWh a year at 240 000
+// cycles
+TEST_F(CliTest, CycleGivesTheMotorsHistoryAndEnergy) {
+  const std::string motor = "torque_constant = \"0.6 N*m/A\"\nwinding_resistance = \"2 ohm\"\n";
+  const std::string duty = "[duty]\ncycles_per_hour = 60\nhours_per_day = 16\ndays_per_year = 250\n";
+  write_text(file("slide.toml"), std::string(gantry::testing::kSlideAxis) + gantry::testing::kInlineTrain + motor +
+                                     gantry::testing::kSlideBodyAndCycle + duty);
+  const Result csv = run("cycle " + q("slide.toml") + " -o " + q("h.csv"));
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  const std::string text = read_text(file("h.csv"));
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_NE(header.find(",motors.X.speed_rpm,motors.X.torque_Nm,motors.X.current_A,motors.X.power_W"),
+            std::string::npos)
+      << header;
+  const json j = run_json("cycle " + q("slide.toml") + " --format json");
+  const json& h = j["history"];
+  ASSERT_TRUE(h.contains("motors.X.torque_Nm")) << j["columns"].dump();
+  EXPECT_NEAR(h["motors.X.torque_Nm"][250].get<double>(), 2.4, 1e-9);            // t = 0.25 s
+  EXPECT_NEAR(h["motors.X.speed_rpm"][250].get<double>(), 200 * 30 / pi, 1e-6);  // v = 1 m/s
+  EXPECT_NEAR(h["motors.X.current_A"][250].get<double>(), 4, 1e-9);
+  EXPECT_NEAR(h["motors.X.power_W"][250].get<double>(), 480 + 48, 1e-9);
+  const json& e = j["energy_J"]["X"];
+  EXPECT_EQ(e["motor"], "M");
+  EXPECT_NEAR(e["mechanical"].get<double>(), 480, 1.0);
+  EXPECT_NEAR(e["returned"].get<double>(), 480, 1.0);
+  EXPECT_NEAR(e["copper_loss"].get<double>(), 96, 0.5);
+  EXPECT_EQ(e["friction"].get<double>(), 0);
+  EXPECT_NEAR(j["energy_kWh_per_year"]["total"].get<double>(), 38.4, 0.1);
+  EXPECT_EQ(j["energy_kWh_per_year"]["cycles_per_year"].get<double>(), 240000);
+  // the summary's JSON has the energy too
+  const json sum = run_json("cycle " + q("slide.toml") + " --summary --format json");
+  EXPECT_NEAR(sum["energy_J"]["X"]["drawn"].get<double>(), e["drawn"].get<double>(), 1e-9);
+  // without a winding resistance no copper loss, without [duty]'s hours no yearly energy, and an
+  // axis that names no motor has neither columns nor energy
+  write_text(file("bare.toml"), std::string(gantry::testing::kSlideAxis) + gantry::testing::kInlineTrain +
+                                    gantry::testing::kSlideBodyAndCycle);
+  const json bare = run_json("cycle " + q("bare.toml") + " --format json");
+  EXPECT_TRUE(bare["energy_J"]["X"]["copper_loss"].is_null());
+  EXPECT_TRUE(bare["energy_kWh_per_year"].is_null());
+  EXPECT_FALSE(bare["history"].contains("motors.X.current_A"));  // no k_T
+  write_text(file("none.toml"), std::string(gantry::testing::kSlideAxis) + gantry::testing::kSlideBodyAndCycle);
+  const json none = run_json("cycle " + q("none.toml") + " --format json");
+  EXPECT_FALSE(none.contains("energy_J"));
+  EXPECT_FALSE(none["history"].contains("motors.X.torque_Nm"));
 }
 
 // A guide that tips somewhere fails, naming where: before, gantry size warned and said PASS.
