@@ -144,6 +144,57 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
   });
 }
 
+std::string operating_points_svg(const std::string& title, const std::vector<double>& curve_speed,
+                                 const std::vector<Series>& curves, const std::vector<double>& speed,
+                                 const std::vector<double>& torque, size_t max_points) {
+  const size_t n = std::min(speed.size(), torque.size());
+  const size_t step = std::max<size_t>(1, (n + max_points - 1) / std::max<size_t>(1, max_points));
+  std::vector<double> px, py;
+  for (size_t i = 0; i < n; i += step) px.push_back(std::abs(speed[i])), py.push_back(std::abs(torque[i]));
+  double x1 = 0, y1 = 0;
+  for (const double x : curve_speed) x1 = std::max(x1, x);
+  for (const double x : px) x1 = std::max(x1, x);
+  for (const Series& s : curves)
+    for (const double y : s.y) y1 = std::max(y1, y);
+  for (const double y : py) y1 = std::max(y1, y);
+  return plot(720, 360, [&] {
+    plcol0(1);
+    plschr(0, 0.8);
+    pladv(0);
+    plvpor(0.09, 0.80, 0.14, 0.90);
+    plwind(0, x1 > 0 ? 1.05 * x1 : 1, 0, y1 > 0 ? 1.1 * y1 : 1);
+    plbox("bcfgnst", 0, 0, "bcfgnstv", 0, 0);
+    pllab("speed [rpm]", "torque [N*m]", title.c_str());
+    std::vector<PLINT> colors, styles, text_colors, symbol_colors, opts;
+    std::vector<PLFLT> widths, symbol_scales;
+    std::vector<PLINT> symbol_numbers;
+    std::vector<const char*> texts, symbols;
+    for (size_t i = 0; i < curves.size(); ++i) {
+      const PLINT c = static_cast<PLINT>(2 + i % 10);
+      plcol0(c);
+      plwidth(2);
+      plline(static_cast<PLINT>(std::min(curve_speed.size(), curves[i].y.size())), curve_speed.data(),
+             curves[i].y.data());
+      colors.push_back(c), styles.push_back(1), text_colors.push_back(1), widths.push_back(2);
+      symbol_colors.push_back(c), symbol_scales.push_back(1), symbol_numbers.push_back(1), symbols.push_back("");
+      texts.push_back(curves[i].name.c_str()), opts.push_back(PL_LEGEND_LINE);
+    }
+    // the operating points: circles in the colour after the curves'
+    const PLINT dots = static_cast<PLINT>(2 + curves.size() % 10);
+    plcol0(dots);
+    plwidth(1);
+    if (!px.empty()) plstring(static_cast<PLINT>(px.size()), px.data(), py.data(), "o");
+    colors.push_back(dots), styles.push_back(1), text_colors.push_back(1), widths.push_back(1);
+    symbol_colors.push_back(dots), symbol_scales.push_back(1), symbol_numbers.push_back(1), symbols.push_back("o");
+    texts.push_back("cycle"), opts.push_back(PL_LEGEND_SYMBOL);
+    PLFLT w = 0, h = 0;
+    pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0,
+             0.1, 0, 1, 1, 0, 0, static_cast<PLINT>(texts.size()), opts.data(), 1.0, 0.6, 2.0, 0, text_colors.data(),
+             texts.data(), nullptr, nullptr, nullptr, nullptr, colors.data(), styles.data(), widths.data(),
+             symbol_colors.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
+  });
+}
+
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});

@@ -14,6 +14,7 @@
 #include "gantry/present/output.hpp"
 #include "gantry/report/plots.hpp"
 #include "gantry/sizing/design.hpp"
+#include "gantry/sizing/motor_cycle.hpp"
 #include "gantry/sizing/size_robot.hpp"
 
 namespace gantry {
@@ -256,6 +257,27 @@ std::string cycle_section(const Model& m, const CyclePlan& plan, const LoadHisto
   return s;
 }
 
+// each named motor's operating points of the cycle over its torque-speed curves, where it has them
+std::string motor_curves_section(const Model& m, const std::vector<MotorCycle>& motors) {
+  std::string s;
+  for (const MotorCycle& mc : motors) {
+    if (mc.curve.empty()) continue;
+    std::vector<double> n_rpm, speed_rpm;
+    Series peak{"peak", {}}, cont{"continuous", {}};
+    for (const MotorCurvePoint& p : mc.curve.points) {
+      n_rpm.push_back(p.speed * 30 / M_PI);
+      peak.y.push_back(p.peak_torque), cont.y.push_back(p.continuous_torque);
+    }
+    for (const double w : mc.speed) speed_rpm.push_back(w * 30 / M_PI);
+    s += "<figure>" + operating_points_svg("", n_rpm, {peak, cont}, speed_rpm, mc.torque) +
+         fmt::format(
+             "<figcaption>axis {}: motor {}, the cycle's operating points over its torque-speed curves at "
+             "{:g} V</figcaption></figure>\n",
+             esc(m.axes[static_cast<size_t>(mc.axis)].name), esc(mc.motor), mc.curve.dc_link_voltage);
+  }
+  return s.empty() ? s : "<h3>Motors: operating points over the torque-speed curves</h3>\n" + s;
+}
+
 std::string sizing_section(const Model& m, const RobotSizing& r) {
   std::string s = fmt::format("<h2>Component sizing (paper steps 7 to 11): {}</h2>\n",
                               r.pass ? "<span class=\"pass\">PASS</span>" : "<span class=\"fail\">FAIL</span>");
@@ -384,6 +406,8 @@ std::string report_html(const Model& scenario, const CatalogSet& catalogs, const
   page += loads_section(model, state, data);
   page += envelope_section(with_parts, env);
   page += cycle_section(with_parts, plan, history, default_cycle);
+  // the motors of the design, named as if the scenario named them, over the same history
+  page += motor_curves_section(with_parts, motor_cycle(with_named_parts(with_parts, sized.sizing), catalogs, history));
   page += sizing_section(with_parts, sizing);
   page += kFormulas;
   return page + "</body></html>\n";

@@ -15,6 +15,7 @@
 
 #include "gantry/io/scenario.hpp"
 #include "gantry/report/plots.hpp"
+#include "sizing/sizing_fixture.hpp"
 
 namespace gantry {
 namespace {
@@ -81,6 +82,28 @@ TEST(Plots, ChartsAreSvgWithTheirLabels) {
   EXPECT_NE(line.find("<polyline"), std::string::npos);
   const std::string bars = range_chart_svg("", "N", {"rollers.Z.T1.radial_N"}, {-1}, {2});
   EXPECT_NE(bars.find(plplot_text("rollers.Z.T1.radial_N")), std::string::npos);
+}
+
+TEST(Plots, OperatingPointsOverTheCurves) {
+  const std::string svg = operating_points_svg("", {0, 3000, 5000}, {{"peak", {9, 9, 4}}, {"continuous", {3, 3, 2}}},
+                                               {0, 1000, -2000}, {1, -5, 2});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  for (const char* label : {"peak", "continuous", "cycle", "speed [rpm]", "torque [N*m]"})
+    EXPECT_NE(svg.find(plplot_text(label)), std::string::npos) << label;
+}
+
+// a slide whose named motor has torque-speed curves (catalogs/motor_curves.csv) shows its cycle's
+// operating points over them; so does the FP 4's Z, whose searched motor has curves
+TEST(Report, PlotsAMotorsOperatingPointsOverItsCurves) {
+  std::string train = testing::kInlineTrain;
+  train.erase(train.find("[axis.motor]"));
+  const std::string text = std::string(testing::kSlideAxis) + train +
+                           "[axis.motor]\ncatalog = \"motors\"\nid = \"ILL-BRAKE-3NM\"\n" + testing::kSlideBodyAndCycle;
+  const std::string html = report_html(compile_scenario(text, "slide.toml"), shipped_catalogs());
+  EXPECT_NE(html.find("Motors: operating points over the torque-speed curves"), std::string::npos);
+  EXPECT_NE(html.find("axis X: motor ILL-BRAKE-3NM"), std::string::npos);
+  EXPECT_NE(fp4_report().find("axis Z: motor ILL-BRAKE-6NM"), std::string::npos);
+  EXPECT_EQ(fp4_report().find("axis X: motor "), std::string::npos);  // no curve for its motor
 }
 
 // the share of the screenshot's pixels that are not white

@@ -25,6 +25,14 @@ ScaledUnit si_scaled(double largest, const std::string& unit);
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                            const std::vector<double>& x, const std::vector<Series>& series);
 
+// A motor's operating points over its torque-speed curves: the curves as lines of torque over
+// speed (curve_speed, one Series per curve), the points (speed[i], torque[i]) as dots, at most
+// `max_points` of them (every n-th sample). Speeds in rpm, torques in N*m, both taken as magnitudes
+// (the first quadrant, as datasheets draw it).
+std::string operating_points_svg(const std::string& title, const std::vector<double>& curve_speed,
+                                 const std::vector<Series>& curves, const std::vector<double>& speed,
+                                 const std::vector<double>& torque, size_t max_points = 400);
+
 // One horizontal bar per quantity from its minimum to its maximum, zero marked (values in `unit`,
 // shown with its SI prefix).
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
