@@ -157,6 +157,13 @@ std::string operating_points_svg(const std::string& title, const std::vector<dou
   for (const Series& s : curves)
     for (const double y : s.y) y1 = std::max(y1, y);
   for (const double y : py) y1 = std::max(y1, y);
+  // the torques in the SI prefix of the other charts, the unit the y axis' label
+  const ScaledUnit su = si_scaled(y1, "N*m");
+  std::vector<Series> scaled = curves;
+  for (Series& s : scaled)
+    for (double& y : s.y) y /= su.factor;
+  for (double& y : py) y /= su.factor;
+  y1 /= su.factor;
   return plot(720, 360, [&] {
     plcol0(1);
     plschr(0, 0.8);
@@ -164,23 +171,23 @@ std::string operating_points_svg(const std::string& title, const std::vector<dou
     plvpor(0.09, 0.80, 0.14, 0.90);
     plwind(0, x1 > 0 ? 1.05 * x1 : 1, 0, y1 > 0 ? 1.1 * y1 : 1);
     plbox("bcfgnst", 0, 0, "bcfgnstv", 0, 0);
-    pllab("speed [rpm]", "torque [N*m]", title.c_str());
+    pllab("n [rpm]", su.unit.c_str(), title.c_str());
     std::vector<PLINT> colors, styles, text_colors, symbol_colors, opts;
     std::vector<PLFLT> widths, symbol_scales;
     std::vector<PLINT> symbol_numbers;
     std::vector<const char*> texts, symbols;
-    for (size_t i = 0; i < curves.size(); ++i) {
+    for (size_t i = 0; i < scaled.size(); ++i) {
       const PLINT c = static_cast<PLINT>(2 + i % 10);
       plcol0(c);
       plwidth(2);
-      plline(static_cast<PLINT>(std::min(curve_speed.size(), curves[i].y.size())), curve_speed.data(),
-             curves[i].y.data());
+      plline(static_cast<PLINT>(std::min(curve_speed.size(), scaled[i].y.size())), curve_speed.data(),
+             scaled[i].y.data());
       colors.push_back(c), styles.push_back(1), text_colors.push_back(1), widths.push_back(2);
       symbol_colors.push_back(c), symbol_scales.push_back(1), symbol_numbers.push_back(1), symbols.push_back("");
-      texts.push_back(curves[i].name.c_str()), opts.push_back(PL_LEGEND_LINE);
+      texts.push_back(scaled[i].name.c_str()), opts.push_back(PL_LEGEND_LINE);
     }
     // the operating points: circles in the colour after the curves'
-    const PLINT dots = static_cast<PLINT>(2 + curves.size() % 10);
+    const PLINT dots = static_cast<PLINT>(2 + scaled.size() % 10);
     plcol0(dots);
     plwidth(1);
     if (!px.empty()) plstring(static_cast<PLINT>(px.size()), px.data(), py.data(), "o");

@@ -88,7 +88,7 @@ TEST(Plots, OperatingPointsOverTheCurves) {
   const std::string svg = operating_points_svg("", {0, 3000, 5000}, {{"peak", {9, 9, 4}}, {"continuous", {3, 3, 2}}},
                                                {0, 1000, -2000}, {1, -5, 2});
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
-  for (const char* label : {"peak", "continuous", "cycle", "speed [rpm]", "torque [N*m]"})
+  for (const char* label : {"peak", "continuous", "cycle", "n [rpm]", "N*m"})
     EXPECT_NE(svg.find(plplot_text(label)), std::string::npos) << label;
 }
 

@@ -27,8 +27,8 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 
 // A motor's operating points over its torque-speed curves: the curves as lines of torque over
 // speed (curve_speed, one Series per curve), the points (speed[i], torque[i]) as dots, at most
-// `max_points` of them (every n-th sample). Speeds in rpm, torques in N*m, both taken as magnitudes
-// (the first quadrant, as datasheets draw it).
+// `max_points` of them (every n-th sample). Speeds in rpm, torques in N*m (shown with its SI
+// prefix), both taken as magnitudes (the first quadrant, as datasheets draw it).
 std::string operating_points_svg(const std::string& title, const std::vector<double>& curve_speed,
                                  const std::vector<Series>& curves, const std::vector<double>& speed,
                                  const std::vector<double>& torque, size_t max_points = 400);
