@@ -542,6 +542,8 @@ void read_axis_motion(TableReader& t, Axis& axis, Spec& /*model*/, Diagnostics& 
   const Dimension jerk{{rotary ? 0 : 1, 0, -3, rotary ? 1 : 0, 0}};
   axis.jerk = t.optional_quantity("jerk", jerk).value_or(0.0);
   if (t.has("jerk")) check_positive(t, "jerk", axis.jerk, jerk, rotary ? "200 rad/s^3" : "50 m/s^3");
+  axis.overtravel = t.optional_quantity("overtravel", pos).value_or(0.0);
+  if (t.has("overtravel")) check_positive(t, "overtravel", axis.overtravel, pos, rotary ? "5 deg" : "20 mm");
 }
 
 ExternalLoad read_force(TableReader& t, Spec& model, Diagnostics& diag) {

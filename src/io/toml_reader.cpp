@@ -24,7 +24,7 @@ const std::set<std::string>& format_keys() {
         "name", "gravity", "friction", "axis", "body", "force", "scheme", "cycle", "kind", "direction", "origin",
         "range", "v_max", "t_acc", "a_max", "d_max", "jerk", "centre", "centre_at", "centre_moves", "roller", "drive",
         "at", "radial", "axial", "bilateral", "moments", "moment_stiffness_length", "count", "share", "drive_stiffness",
-        "roller_stiffness", "mounted_on", "parts_at",
+        "roller_stiffness", "mounted_on", "parts_at", "overtravel",
         // [[body]], shape, [[force]]
         "role", "mass", "com", "inertia", "shape", "payload", "solid_cylinder", "ring", "disc", "box", "point",
         "radius", "length", "density", "outer_radius", "inner_radius", "thickness", "size", "moment",

@@ -208,6 +208,7 @@ std::string general_form_toml(const Model& model) {
     line(fmt::format("a_max = {}", q(a.a_max, rot ? deg_s2 : m_s2)));
     if (a.d_max != a.a_max) line(fmt::format("d_max = {}", q(a.d_max, rot ? deg_s2 : m_s2)));
     if (a.jerk > 0) line(fmt::format("jerk = {}", q(a.jerk, rot ? deg_s3 : m_s3)));
+    if (a.overtravel > 0) line(fmt::format("overtravel = {}", q(a.overtravel, rot ? deg : mm)));
     line(fmt::format("centre = \"{}\"", a.centre_name));
     line(fmt::format("centre_at = {}", vec(a.centre_at, mm)));
     line(fmt::format("centre_moves = {}", a.centre_moves));

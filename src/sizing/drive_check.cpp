@@ -359,6 +359,43 @@ void add_reachability_checks(const Model& model, int k, const DriveTrainSpec& sp
   reach("d_max_reachable", down_pos, down_neg, axis.d_max > 0 ? axis.d_max : axis.a_max, "braking");
 }
 
+// An emergency stop on the holding brake of a vertical axis (docs/sizing.md, "Holding brake"):
+// from v_max downwards with the payload, the weight per drive at rest (no friction or efficiency
+// credited) against the brake, the rotor, the transmission and the moved mass decelerated. Against
+// the axis' overtravel where it gives one, else informative; a brake weaker than the weight fails.
+ComponentCheck stopping_distance_check(const Model& model, int k, const DriveTrainSpec& spec, const Envelope& envelope,
+                                       const DriveColumns& columns) {
+  const Axis& axis = model.axes[k];
+  const Transmission t = transmission_of(axis, spec);
+  State rest = State::rest(model);
+  rest.payload = true;
+  const QuantityEnvelope& q =
+      envelope.quantities[static_cast<size_t>(columns.envelope[worst_drive(envelope, columns)])];
+  const AffineLoad load = affine_drive_load(model, k, rest, q, columns.scale);
+  const double T_load = std::abs(load.at_rest) * t.travel_per_motor_rev / kTwoPi;
+  const double J = spec.motor.inertia + t.inertia_at_motor + reflected_inertia(std::abs(load.per_accel), t);
+  const double s = brake_stopping_distance(axis.v_max, spec.motor.holding_torque, T_load, J, t);
+  const std::string why = fmt::format(
+      "from v_max = {} m/s down: v^2 / (2 a), a = (T_B - T_L) / J x s / 2 pi with T_B = {:.4g} N*m, T_L = {:.4g} "
+      "N*m (the weight), J = {:.4g} kg*m^2 at the motor",
+      plain_decimal(axis.v_max), spec.motor.holding_torque, T_load, J);
+  if (axis.overtravel > 0) {
+    ComponentCheck c = upper("stopping_distance_mm", s * 1e3, axis.overtravel * 1e3, "mm");
+    c.note = why + "; against the overtravel to the end stop";
+    return c;
+  }
+  const bool stops = std::isfinite(s);
+  return {"stopping_distance_mm",
+          s * 1e3,
+          0,
+          "mm",
+          stops ? 0.0 : -1.0,
+          stops,
+          std::nullopt,
+          why + (stops ? "; informative without [[axis]] overtravel" : "; the brake cannot hold the load"),
+          ""};
+}
+
 // The ball screw's checks (docs/sizing.md, "Ball screw"): the axial load per drive at each sample
 // (`feed`, friction included; each check takes the drive it loads most), the design load (the
 // largest of the cycle and the envelope) with its configuration.
@@ -636,6 +673,8 @@ std::vector<ComponentVerdict> check_drive_train(const Model& model, int k, const
     ComponentCheck hold = upper("holding_torque_Nm", needed, spec.motor.holding_torque, "N*m");
     if (spec.motor.holding_torque <= 0) hold.note = "a vertical axis needs a motor with a holding brake";
     motor.checks.push_back(hold);
+    if (spec.motor.holding_torque > 0)
+      motor.checks.push_back(stopping_distance_check(model, k, spec, envelope, columns));
   }
   add_reachability_checks(model, k, spec, envelope, columns, history, motor);
   out.push_back(motor);

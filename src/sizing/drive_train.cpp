@@ -1,6 +1,7 @@
 #include "gantry/sizing/drive_train.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "gantry/core/error.hpp"
@@ -79,6 +80,15 @@ double permissible_rack_force(const RackRating& r) {
 double pinion_torque(double force, double pitch_diameter) {
   GANTRY_THROW_UNLESS(pitch_diameter > 0, "the pitch diameter must be > 0");
   return force * pitch_diameter / 2;
+}
+
+double brake_stopping_distance(double axis_speed, double brake_torque, double load_torque, double inertia_at_motor,
+                               const Transmission& t) {
+  GANTRY_THROW_UNLESS(inertia_at_motor > 0, "the inertia at the motor must be > 0");
+  const double net = brake_torque - std::abs(load_torque);
+  if (!(net > 0)) return std::numeric_limits<double>::infinity();
+  const double a = net / inertia_at_motor * t.travel_per_motor_rev / (2 * std::numbers::pi);
+  return axis_speed * axis_speed / (2 * a);
 }
 
 double motor_current(double torque, double torque_constant) {

@@ -350,6 +350,28 @@ TEST(GeneralForm, KeepsAScrewAndItsInstallation) {
   EXPECT_FALSE(back.axes[0].components.pinion.has_value());
 }
 
+// an axis' overtravel to its end stop reads in SI and back
+TEST(GeneralForm, KeepsTheOvertravel) {
+  const Model m = compile_scenario(R"(
+[[axis]]
+name = "Z"
+direction = [0, 0, 1]
+range = ["0 mm", "500 mm"]
+v_max = "1 m/s"
+a_max = "4 m/s^2"
+overtravel = "20 mm"
+[[body]]
+name = "slide"
+axis = "Z"
+mass = "10 kg"
+com = ["0 mm", "0 mm", "0 mm"]
+)",
+                                   "z.toml");
+  EXPECT_NEAR(m.axes[0].overtravel, 0.02, 1e-15);
+  const Model back = compile_scenario(general_form_toml(m), "general.toml");
+  EXPECT_NEAR(back.axes[0].overtravel, 0.02, 1e-12);
+}
+
 // [axis.structure], tool_at and the members' requirements read back (issue 19)
 TEST(GeneralForm, KeepsAMemberTheToolPointAndTheirRequirements) {
   const Model m = load_scenario_file((kSourceDir / "examples" / "structure_axis.toml").string());

@@ -64,6 +64,55 @@ TEST(DriveCheck, RackPinionGearboxMotorByHand) {
   EXPECT_NEAR(std::abs(pk.governing->a[0]), 4, 1e-12);
 }
 
+// The brake stop of a vertical axis: 10 kg on Z behind the same pinion and gearbox (r = s / 2 pi
+// = 5 mm at the motor), a 3 N*m brake, from v_max = 2 m/s down. The weight's torque is
+// 10 x 9.81 x 5 mm = 0.4905 N*m, the inertia 5e-4 + 10 x (5 mm)^2 = 7.5e-4 kg*m^2 at the motor, so
+// the axis decelerates at (3 - 0.4905) / 7.5e-4 x 5 mm and stops in s = v^2 / (2 a_brake)
+TEST(DriveCheck, StoppingDistanceOfTheHoldingBrakeClosedForm) {
+  const std::string axis = R"(
+[[axis]]
+name = "Z"
+direction = [0, 0, 1]
+range = ["0 mm", "1000 mm"]
+v_max = "2 m/s"
+a_max = "4 m/s^2"
+)";
+  const std::string rest = R"(
+[[body]]
+name = "slide"
+axis = "Z"
+mass = "10 kg"
+com = ["0 mm", "0 mm", "0 mm"]
+[cycle]
+[[cycle.move]]
+to = { Z = "1000 mm" }
+[[cycle.move]]
+to = { Z = "0 mm" }
+)";
+  DriveTrainSpec s = spec();
+  s.motor.holding_torque = 3;
+  const double r = 0.005, a_brake = (3 - 10 * 9.81 * r) / (5e-4 + 10 * r * r) * r;
+  const double s_stop = 2.0 * 2.0 / (2 * a_brake);  // 0.1195 m
+  for (const char* overtravel : {"", "overtravel = \"150 mm\"\n", "overtravel = \"100 mm\"\n"}) {
+    const testing::SizingCase c(axis + overtravel + rest);
+    const std::vector<ComponentVerdict> vs = check_drive_train(c.model, 0, s, c.envelope, c.plan, c.history);
+    const ComponentCheck& d = check(vs, "motor", "stopping_distance_mm");
+    EXPECT_NEAR(d.value, s_stop * 1e3, 1e-6) << overtravel;
+    if (c.model.axes[0].overtravel == 0) {
+      EXPECT_TRUE(d.pass);  // informative
+      EXPECT_EQ(d.limit, 0);
+    } else {
+      EXPECT_EQ(d.pass, c.model.axes[0].overtravel > s_stop) << overtravel;
+      EXPECT_NEAR(d.margin, c.model.axes[0].overtravel / s_stop - 1, 1e-9);
+    }
+  }
+  // a brake weaker than the weight never stops the load
+  s.motor.holding_torque = 0.4;
+  const testing::SizingCase c(axis + rest);
+  EXPECT_FALSE(
+      check(check_drive_train(c.model, 0, s, c.envelope, c.plan, c.history), "motor", "stopping_distance_mm").pass);
+}
+
 TEST(DriveCheck, UndersizedMotorFailsPeakAndRms) {
   const testing::SizingCase c = testing::slide();
   DriveTrainSpec s = spec();

@@ -84,6 +84,18 @@ TEST(RackAndPinion, AtlantaPermissibleForceAndPinionTorqueByHand) {
   EXPECT_THROW(permissible_rack_force(RackRating{0, 1, 1, 1, 1}), PreconditionError);
 }
 
+// a brake stop from 2 m/s through s = 31.42 mm a motor turn (r = s / 2 pi = 5 mm): 3 N*m against
+// 0.4905 N*m of weight on 7.5e-4 kg*m^2 decelerates the axis at (3 - 0.4905) / 7.5e-4 x 5 mm =
+// 16.73 m/s^2, and it stops in v^2 / (2 a) = 119.5 mm
+TEST(DriveTrain, BrakeStoppingDistanceClosedForm) {
+  const Transmission t{kPi * 0.050 / 5, 1, 0};
+  const double a = (3 - 0.4905) / 7.5e-4 * 0.005;
+  EXPECT_NEAR(brake_stopping_distance(2, 3, 0.4905, 7.5e-4, t), 4 / (2 * a), 1e-12);
+  EXPECT_NEAR(brake_stopping_distance(2, 3, 0.4905, 7.5e-4, t), 0.119546, 1e-6);
+  EXPECT_TRUE(std::isinf(brake_stopping_distance(2, 0.4, 0.4905, 7.5e-4, t)));  // too weak to stop it
+  EXPECT_THROW(brake_stopping_distance(2, 3, 0.4905, 0, t), PreconditionError);
+}
+
 TEST(DriveTrain, RackTransmissionAndCurrentByHand) {
   // a pinion of d = 60 mm behind a 10:1 gearbox: pi 60 / 10 = 18.85 mm per motor turn
   const Transmission t{kPi * 0.060 / 10, 0.95, 0};

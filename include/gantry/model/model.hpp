@@ -127,6 +127,8 @@ struct Axis {
   double a_max = 0;                      // acceleration limit [m/s^2 or rad/s^2]
   double d_max = 0;                      // deceleration limit (defaults to a_max) [m/s^2 or rad/s^2]
   double jerk = 0;                       // jerk limit of an s-curve cycle, 0: none given [m/s^3 or rad/s^3]
+  double overtravel = 0;                 // travel beyond each end of the range to the end stop, 0: not
+                                         // given [m or rad]: a vertical axis' brake must stop within it
   std::string centre_name;               // "O1", ...; the axis name when none is given
   Vector3 centre_at = Vector3::Zero();   // calculus centre at the reference pose [m]
   bool centre_moves = true;              // true: centre and rollers fixed to this axis' moving

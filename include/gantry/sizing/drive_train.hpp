@@ -62,6 +62,14 @@ double permissible_rack_force(const RackRating& r);
 // Pinion torque for a tangential force: T = F d / 2.
 double pinion_torque(double force, double pitch_diameter);
 
+// An emergency stop on the holding brake from the axis speed v: the brake's torque T_B against the
+// load's T_L (the weight at the motor shaft, which keeps driving the axis down) decelerates the
+// inertia J at the motor (rotor, transmission and load reflected) at alpha = (T_B - T_L) / J, the
+// axis at a = alpha s / 2 pi, over s_stop = v^2 / (2 a) [m or rad]. Infinite where T_B <= T_L (the
+// brake cannot stop the load). Throws PreconditionError unless J > 0.
+double brake_stopping_distance(double axis_speed, double brake_torque, double load_torque, double inertia_at_motor,
+                               const Transmission& t);
+
 // Motor current for a torque: I = T / k_T (k_T: torque constant [N*m/A]).
 double motor_current(double torque, double torque_constant);
 
