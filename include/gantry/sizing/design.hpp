@@ -15,6 +15,11 @@ struct DesignOptions {
   SizingRunOptions run;
   bool fastest = false;     // also search the fastest cycle of the design's parts
   double tolerance = 1e-3;  // relative, of the scale factors the searches bisect
+  int top = 5;              // designs listed (at least 1)
+  // what the designs are ranked by; nullopt: by price where every row of every catalog the search
+  // draws guides and drive trains from has a price, else by installed mass
+  std::optional<PartRanking> ranking;
+  bool scale_cycle = true;  // with [requirements] cycle_time, size on the cycle scaled to meet it
 };
 
 struct Design {
@@ -36,6 +41,27 @@ struct FastestCycle {
   std::vector<double> limit_margin;               // per axis: that check's margin at the fastest cycle
 };
 
+// A required cycle time met with the least accelerations: every axis' a_max and d_max (and a
+// move's own a_max, which stays a cap) taken at one fraction of the axis' own, the speeds at the
+// axes' limits, the smallest fraction whose cycle takes at most the required time. For one move of
+// an axis, the time-optimal profile at a lowered acceleration is the profile of that duration with
+// the least peak acceleration (cruising as fast as allowed needs the least acceleration), so the
+// peak inertial torques are the least that any common fraction of the axes' limits gives.
+struct CycleScaling {
+  double required = 0;                            // [s]
+  bool feasible = false;                          // false: even at every axis' own limits the cycle is longer
+  double fraction = 1;                            // of the axes' accelerations the cycle runs at
+  double cycle_time = 0;                          // at that fraction [s]
+  double at_limits = 0;                           // the cycle time at the axes' own limits [s]
+  std::vector<std::vector<double>> v_max, a_max;  // per move, per axis: the limits the move runs at (SI)
+  std::string reason;                             // where not feasible: which axes set the moves at their limits
+};
+
+// The scaling of the model's cycle (its own, or the full-stroke one) to `required` seconds.
+CycleScaling scale_to_cycle_time(const Model& model, double required);
+// The model with every axis' accelerations at `fraction` of its own (moves' own a_max capped).
+Model with_acceleration_fraction(const Model& model, double fraction);
+
 struct Performance {
   std::optional<double> payload_capacity;  // [kg]: the largest payload (at its centres of mass) that passes
   std::vector<double> v_max_reachable;     // per axis: the train's top speed [m/s or rad/s]
@@ -43,8 +69,10 @@ struct Performance {
 };
 
 struct DesignResult {
-  Model model;                  // the scenario's, the design's parts as bodies
-  std::vector<Design> designs;  // the passing designs, lightest first (one: the settled design)
+  Model model;                              // the scenario's, the design's parts as bodies
+  PartRanking ranking = PartRanking::mass;  // what `designs` are ranked by (mass or price)
+  std::optional<CycleScaling> scaling;      // with [requirements] cycle_time: the cycle sized on
+  std::vector<Design> designs;              // the passing designs, best first (the settled design first)
   std::optional<FastestCycle> fastest;
   Performance performance;
   std::vector<std::string> notes;
@@ -71,8 +99,19 @@ std::optional<FastestCycle> fastest_cycle(const Model& named, const CatalogSet& 
 std::optional<double> payload_capacity(const Model& named, const CatalogSet& catalogs, const SizingRunOptions& run,
                                        double tolerance = 1e-3);
 
-// Sizes the scenario from the outside in (size_robot with the parts' masses), then, for the
-// design found, its fastest cycle (when asked) and performance. InputError as size_robot.
+// The ranking gantry design uses by default: price where every row of the catalogs of the kinds it
+// searches (the guides of the axes that choose one, motors, gearboxes, racks) has one, else mass.
+PartRanking default_design_ranking(const Model& model, const CatalogSet& catalogs);
+
+// Sizes the scenario from the outside in (size_robot with the parts' masses, each part the
+// lightest or cheapest that passes), then lists up to `top` passing designs best first, and, for
+// the first, its fastest cycle (when asked) and performance. Design 1 is the settled design: with
+// the parts outboard fixed, each axis takes its best passing guide and drive train, which is the
+// best design whenever lighter parts outboard never make an axis inboard fail (docs/sizing.md).
+// Designs 2 to top are the next combinations, in order of their summed cost, of each axis' best
+// passing guides and drive trains at design 1's loads, each sized again as a whole with its own
+// masses (the encoder and servo drive chosen anew) and kept where it passes.
+// InputError as size_robot.
 DesignResult design_robot(const Model& model, const CatalogSet& catalogs, const DesignOptions& options);
 
 }  // namespace gantry
