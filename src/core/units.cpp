@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gantry/core/number_chars.hpp"
+
 namespace gantry {
 namespace {
 
@@ -190,7 +192,7 @@ Quantity parse_quantity(std::string_view text) {
   const char* begin = s.data();
   const char* end = s.data() + s.size();
   if (!s.empty() && s.front() == '+') ++begin;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  const auto [ptr, ec] = double_from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range)
     throw std::invalid_argument(
         fmt::format("the number in \"{}\" is out of range, expected a finite value of reasonable size", text));

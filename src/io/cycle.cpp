@@ -186,7 +186,7 @@ void read_load_cases(TableReader& root, Spec& model, Diagnostics& diag) {
     c.name = t.string("name");
     if (c.name.empty()) t.fail("name", "empty, expected a load case name like \"e-stop\"");
     if (!names.insert(c.name).second)
-      t.fail("name", fmt::format("load case {} appears twice, expected unique load case names", quoted(c.name)));
+      t.fail("name", fmt::format("load case {} appears twice, expected unique load case names", io::quoted(c.name)));
     const auto in_range = [&t](const toml::node& node, const std::string& key, const Axis& a, double v) {
       if (!within_range(a, v))
         t.fail_at(

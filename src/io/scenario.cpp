@@ -18,7 +18,7 @@ std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 std::string named(const std::string& what, const toml::table& table, size_t index) {
   if (const auto name = table["name"].value<std::string>(); name && !name->empty())
-    return fmt::format("{} {}", what, quoted(*name));
+    return fmt::format("{} {}", what, io::quoted(*name));
   return fmt::format("{} {}", what, index + 1);
 }
 

@@ -7,6 +7,7 @@
 #if defined(__GNUC__)
 #define GANTRY_HAS_LANES4 1
 
+#include <cstdint>
 #include <cstring>
 
 #include "gantry/core/types.hpp"
@@ -23,7 +24,7 @@ namespace gantry::unchecked {
 // reading them with aligned loads does not expect). A template argument loses the attribute, so
 // containers hold them inside structs (std::vector<Lanes4> would not be aligned).
 using Lanes4 = double __attribute__((vector_size(32), aligned(32)));
-using Mask4 = long __attribute__((vector_size(32), aligned(32)));
+using Mask4 = std::int64_t __attribute__((vector_size(32), aligned(32)));
 
 GANTRY_HOT_INLINE Lanes4 lanes(const double* p) {
   Lanes4 v;
@@ -35,7 +36,7 @@ GANTRY_HOT_INLINE bool any_lane(Mask4 m) { return (m[0] | m[1] | m[2] | m[3]) !=
 GANTRY_HOT_INLINE bool every_lane(Mask4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
 // |x| lane by lane: the sign bit cleared, as std::abs does
 GANTRY_HOT_INLINE Lanes4 abs_lanes(Lanes4 x) {
-  constexpr long magnitude = 0x7fffffffffffffffL;
+  constexpr std::int64_t magnitude = INT64_MAX;
   return reinterpret_cast<Lanes4>(reinterpret_cast<Mask4>(x) & Mask4{magnitude, magnitude, magnitude, magnitude});
 }
 
