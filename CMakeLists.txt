@@ -154,7 +154,7 @@ set_target_properties(gantry_report PROPERTIES EXPORT_NAME report)
 target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE PkgConfig::CAIRO PkgConfig::PLPLOT)
 target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
 
-add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp)
+add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp apps/gantry/commands.cpp)
 target_link_libraries(gantry PRIVATE gantry::loads gantry::report CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(gantry PRIVATE ${GANTRY_WARNINGS})
 

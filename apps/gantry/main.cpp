@@ -11,11 +11,15 @@
 #include <iostream>
 
 #include "cli_state.hpp"
+#include "commands.hpp"
 #include "gantry/draw/scheme.hpp"
 #include "gantry/gantry.hpp"
 #include "gantry/report/report.hpp"
 
 namespace {
+
+using gantry::add_warnings, gantry::at_bounds, gantry::catalogs_for, gantry::format_of, gantry::names_components,
+    gantry::parse_rate, gantry::LoadsOptions, gantry::SchemeCliOptions, gantry::SizeCliOptions;
 
 constexpr int kExitFails = 1;
 constexpr int kExitBadInput = 2;
@@ -32,11 +36,6 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : gantry::counted_once(warnings)) std::cerr << w << "\n";
 }
 
-// the library's warnings carry no prefix: the command's lines say "warning: "
-void add_warnings(std::vector<std::string>& to, const std::vector<std::string>& from) {
-  for (const std::string& w : from) to.push_back("warning: " + w);
-}
-
 void emit(const std::string& text, const std::string& output) {
   if (output.empty())
     std::fwrite(text.data(), 1, text.size(), stdout);
@@ -44,112 +43,12 @@ void emit(const std::string& text, const std::string& output) {
     gantry::write_file_atomically(output, text);
 }
 
-// the shipped catalogs with a user's directory, when an axis names components (the warning on
-// accelerations that the named drive train cannot give needs them)
-bool names_components(const gantry::Model& model) {
-  for (const gantry::Axis& a : model.axes)
-    if (a.components.any()) return true;
-  return false;
-}
-
-gantry::CatalogSet catalogs_for(const std::string& dir) {
-  gantry::CatalogSet catalogs = gantry::shipped_catalogs();
-  if (!dir.empty()) gantry::add_catalog_dir(catalogs, dir);
-  return catalogs;
-}
-
-struct LoadsOptions {
-  std::string file, output, method = "corrected", format = "table", payload = "on", catalog, load_case, bounds;
-  gantry::StateOptions state;
-};
-
-gantry::Format format_of(const std::string& name) {
-  if (name == "json") return gantry::Format::json;
-  if (name == "csv") return gantry::Format::csv;
-  return gantry::Format::table;
-}
-
-// warnings of one corrected evaluation: lift-off and tipping
-void collect_warnings(const gantry::Model& model, const gantry::Data& data, std::vector<std::string>& warnings) {
-  for (int k = 0; k < model.n_axes(); ++k) {
-    const auto& axis = model.axes[k];
-    for (size_t i = 0; i < axis.rollers.size(); ++i)
-      if (data.axis[k].rollers[i].lift_off)
-        warnings.push_back(fmt::format("warning: roller {} of axis {} lifts off", axis.rollers[i].name, axis.name));
-    if (!data.axis[k].balanced)
-      warnings.push_back(
-          fmt::format("warning: the rollers of axis {} cannot hold the load: the moving element tips", axis.name));
-  }
-}
-
-// the scenario's load case of that name, or an error listing the names it has
-const gantry::LoadCase& load_case_named(const gantry::Model& model, const std::string& name) {
-  if (const gantry::LoadCase* c = model.load_case(name)) return *c;
-  std::string names;
-  for (const gantry::LoadCase& c : model.load_cases) names += (names.empty() ? "'" : ", '") + c.name + "'";
-  throw gantry::InputError(
-      {"gantry loads", 0, 0},
-      fmt::format("--case {}: no load case named '{}', expected {}", name, name,
-                  names.empty() ? "a [[load_case]] in the scenario (it has none)" : "one of " + names));
-}
-
-// the scenario with its ranges at the values --bounds names (their middles without it)
-gantry::Model at_bounds(const gantry::Model& model, const std::string& bounds, std::vector<std::string>& warnings,
-                        const char* command = "gantry loads") {
-  if (bounds.empty()) {
-    if (!model.uncertain.empty())
-      warnings.push_back(fmt::format(
-          "note: the ranges at their middles ({}; --bounds chooses)",
-          gantry::bounds_text(model, std::vector<gantry::Bound>(model.uncertain.size(), gantry::Bound::mid))));
-    return model;
-  }
-  std::vector<gantry::Bound> b;
-  try {
-    b = gantry::parse_bounds(model, bounds);
-  } catch (const std::invalid_argument& e) {
-    throw gantry::InputError({command, 0, 0}, e.what());
-  }
-  warnings.push_back(fmt::format("note: the ranges at {}", gantry::bounds_text(model, b)));
-  return gantry::model_at(model, b);
-}
-
 int run_loads(const LoadsOptions& o) {
   gantry::Diagnostics diag;
-  std::vector<std::string> warnings = diag.warnings;
-  const gantry::Model scenario = at_bounds(load(o.file, diag), o.bounds, warnings);
-  warnings.insert(warnings.begin(), diag.warnings.begin(), diag.warnings.end());
-  gantry::StateOptions so = o.state;
-  so.payload = o.payload == "on";
-  gantry::State state;
-  // a load case brings its state and its extra forces
-  const gantry::LoadCase* load_case = o.load_case.empty() ? nullptr : &load_case_named(scenario, o.load_case);
-  const gantry::Model model = load_case ? gantry::with_load_case_forces(scenario, *load_case) : scenario;
-  try {
-    state = load_case ? gantry::load_case_state(*load_case) : gantry::parse_state(model, so, warnings);
-  } catch (const std::invalid_argument& e) {
-    throw gantry::InputError({"gantry loads", 0, 0}, e.what());
-  }
-  if (load_case)
-    warnings.push_back(fmt::format("note: load case '{}': its state{}", load_case->name,
-                                   load_case->forces.empty()
-                                       ? std::string()
-                                       : fmt::format(" and its {} extra force{}", load_case->forces.size(),
-                                                     load_case->forces.size() == 1 ? "" : "s")));
-  std::string text;
-  if (o.method == "paper") {
-    const gantry::PaperSetup setup = gantry::paper_setup(model, state);
-    text = gantry::format_paper(model, state, setup, gantry::paper_loads(setup.input), format_of(o.format), warnings);
-    for (const std::string& n : setup.notes) warnings.push_back("note: " + n);
-  } else {
-    gantry::Data data(model);
-    gantry::evaluate_loads(model, state, data);
-    collect_warnings(model, data, warnings);
-    if (names_components(model))
-      add_warnings(warnings, gantry::drive_limit_warnings(model, catalogs_for(o.catalog), state, data));
-    text = gantry::format_loads(model, state, data, format_of(o.format), gantry::counted_once(warnings));
-  }
-  emit(text, o.output);
-  print_warnings(warnings);
+  const gantry::Model scenario = load(o.file, diag);
+  const gantry::CommandText out = gantry::loads_text(scenario, diag.warnings, o);
+  emit(out.text, o.output);
+  print_warnings(out.warnings);
   return 0;
 }
 
@@ -169,18 +68,6 @@ int run_envelope(const EnvelopeCliOptions& o) {
   add_warnings(warnings, env.warnings);
   print_warnings(warnings);
   return 0;
-}
-
-double parse_rate(const std::string& text, const char* command) {
-  double rate = 0;
-  try {
-    rate = gantry::parse_quantity_as(text, gantry::dim::frequency);
-  } catch (const std::invalid_argument& e) {
-    throw gantry::InputError({command, 0, 0}, fmt::format("--rate {}: {}", text, e.what()));
-  }
-  if (!(rate > 0) || rate > 1e6)
-    throw gantry::InputError({command, 0, 0}, fmt::format("--rate {}: expected a rate from 0 to 1 MHz", text));
-  return rate;
 }
 
 struct CycleCliOptions {
@@ -222,63 +109,18 @@ int run_cycle(const CycleCliOptions& o) {
   return 0;
 }
 
-struct SizeCliOptions {
-  std::string file, output, format = "table", catalog, rate = "1 kHz", bom, parts_scenario, part_masses = "on", bounds;
-  int top = 5;
-};
-
 // Exit code 1 when a component fails its check (the output is written all the same).
 int run_size(const SizeCliOptions& o) {
   gantry::Diagnostics diag;
-  std::vector<std::string> notes;
-  // the ranges stay in the model: the envelope covers them whatever --bounds says
-  const gantry::Model model = at_bounds(load(o.file, diag), o.bounds, notes, "gantry size");
-  const gantry::CatalogSet catalogs = catalogs_for(o.catalog);
-  gantry::SizingRunOptions so;
-  so.rate = parse_rate(o.rate, "gantry size");
-  so.sizing.top = o.top;
-  so.part_masses = o.part_masses == "on";
-  std::vector<std::string> warnings = diag.warnings;
-  if (!o.bounds.empty()) warnings.insert(warnings.end(), notes.begin(), notes.end());  // else: every combination
-  // a scenario without a [cycle] is sized over the full-stroke cycle; the parts' masses fed back
-  // (at the ranges' middles, or at --bounds)
-  gantry::SizedRobot sized = gantry::size_robot(model, catalogs, so);
-  add_warnings(warnings, sized.envelope.warnings);
-  gantry::RobotSizing sizing = sized.sizing;
-  if (!model.uncertain.empty() && o.bounds.empty()) {
-    // the design found, its parts named and weighing, checked at every combination of the
-    // ranges' ends: the worst verdict per check
-    const gantry::Model named = gantry::with_named_parts(sized.model, sized.sizing);
-    const gantry::Envelope env = gantry::compute_envelope(named);
-    const gantry::Cycle cycle = named.cycle ? *named.cycle : gantry::full_stroke_cycle(named);
-    gantry::RangedSizing ranged = gantry::size_robot_over_ranges(named, catalogs, env, cycle, so.rate, so.sizing);
-    sizing = std::move(ranged.sizing);
-    sizing.iterations = sized.sizing.iterations;
-    add_warnings(warnings, ranged.warnings);
-    if (!ranged.consistent)
-      warnings.push_back(fmt::format(
-          "warning: the scenario gives ranges, and the parts chosen differ between the {} combinations of their "
-          "ends: the checks on the cycle's history and on the load cases take their middles only, those on the "
-          "envelope hold over every combination (docs/sizing.md; name the parts, or size each with --bounds)",
-          ranged.combinations));
-  } else {
-    add_warnings(warnings, sized.history.warnings);
-    if (!model.uncertain.empty())
-      warnings.push_back(
-          "warning: --bounds: the checks on the cycle's history and on the load cases take the values it names, "
-          "those on the envelope hold over every combination of the ranges' ends (docs/sizing.md)");
-  }
-  sizing.default_cycle = sized.default_cycle;
-  const std::string text = gantry::format_sizing(sized.model, sizing, format_of(o.format));
+  const gantry::Model scenario = load(o.file, diag);
+  const gantry::SizeText out = gantry::size_text(scenario, diag.warnings, o);
   // every output formatted before any is written
-  const std::string bom = o.bom.empty() ? "" : gantry::format_bom_csv(sized.model, sizing);
-  const std::string with_parts = o.parts_scenario.empty() ? "" : gantry::general_form_toml(sized.model);
-  if (!o.bom.empty()) gantry::write_file_atomically(o.bom, bom);
-  if (!o.parts_scenario.empty()) gantry::write_file_atomically(o.parts_scenario, with_parts);
-  emit(text, o.output);
-  print_warnings(warnings);
-  if (!sizing.pass) std::cerr << "gantry size: at least one component fails its check (exit code 1)\n";
-  return sizing.pass ? 0 : kExitFails;
+  if (!o.bom.empty()) gantry::write_file_atomically(o.bom, out.bom);
+  if (!o.parts_scenario.empty()) gantry::write_file_atomically(o.parts_scenario, out.parts_scenario);
+  emit(out.text, o.output);
+  print_warnings(out.warnings);
+  if (!out.pass) std::cerr << "gantry size: at least one component fails its check (exit code 1)\n";
+  return out.pass ? 0 : kExitFails;
 }
 
 struct DesignCliOptions {
@@ -306,69 +148,16 @@ int run_design(const DesignCliOptions& o) {
   return pass ? 0 : kExitFails;
 }
 
-struct SchemeCliOptions {
-  std::string file, output, view = "front", payload = "on", governing, load_case;
-  gantry::StateOptions state;
-};
-
-// the state to draw: the options', or the governing configuration of an envelope quantity
-// ("centres.X.moment_Nm.z" for its maximum, with ":min" for its minimum)
-// (with the values of the scenario's ranges there, in `bounds`; left empty otherwise)
-gantry::State scheme_state(const gantry::Model& model, const SchemeCliOptions& o, std::vector<std::string>& warnings,
-                           std::vector<gantry::Bound>& bounds) {
-  if (o.governing.empty()) {
-    gantry::StateOptions so = o.state;
-    so.payload = o.payload == "on";
-    try {
-      return gantry::parse_state(model, so, warnings);
-    } catch (const std::invalid_argument& e) {
-      throw gantry::InputError({"gantry scheme", 0, 0}, e.what());
-    }
-  }
-  const size_t colon = o.governing.rfind(':');
-  const bool min = colon != std::string::npos && o.governing.substr(colon + 1) == "min";
-  const std::string name = min || (colon != std::string::npos && o.governing.substr(colon + 1) == "max")
-                               ? o.governing.substr(0, colon)
-                               : o.governing;
-  const gantry::Envelope env = gantry::compute_envelope(model);
-  for (const gantry::QuantityEnvelope& q : env.quantities)
-    if (q.name == name) {
-      bounds = min ? q.min.parameters : q.max.parameters;
-      return min ? q.min.at : q.max.at;
-    }
-  throw gantry::InputError({"gantry scheme", 0, 0},
-                           fmt::format("--governing {}: no such quantity, expected a name of gantry envelope's "
-                                       "(\"centres.X.moment_Nm.z\", \"rollers.Z.T1.radial_N\", ...), with :min or :max",
-                                       o.governing));
-}
-
 int run_scheme(const SchemeCliOptions& o) {
   gantry::Diagnostics diag;
   const gantry::Model scenario = load(o.file, diag);
-  std::vector<std::string> warnings = diag.warnings;
-  // a load case brings its state and its extra forces, as for gantry loads
-  const gantry::LoadCase* load_case = o.load_case.empty() ? nullptr : &load_case_named(scenario, o.load_case);
-  const gantry::Model at_case = load_case ? gantry::with_load_case_forces(scenario, *load_case) : scenario;
-  std::vector<gantry::Bound> bounds;
-  const gantry::State state =
-      load_case ? gantry::load_case_state(*load_case) : scheme_state(at_case, o, warnings, bounds);
-  // a governing configuration of a scenario with ranges is drawn at the values it took
-  if (!bounds.empty()) warnings.push_back(fmt::format("note: the ranges at {}", gantry::bounds_text(at_case, bounds)));
-  const gantry::Model model = bounds.empty() ? at_case : gantry::model_at(at_case, bounds);
-  gantry::Data data(model);
-  gantry::evaluate_loads(model, state, data);
-  gantry::Scene scene;
+  const gantry::SchemeDrawing drawing = gantry::scheme_drawing(scenario, diag.warnings, o);
   try {
-    scene = gantry::draw_scheme(model, state, data, o.view);
-  } catch (const std::invalid_argument& e) {
-    throw gantry::InputError({"gantry scheme", 0, 0}, fmt::format("--view {}: {}", o.view, e.what()));
-  }
-  try {
-    gantry::write_scene(scene, o.output);
+    gantry::write_scene(drawing.scene, o.output);
   } catch (const std::invalid_argument& e) {
     throw gantry::InputError({"gantry scheme", 0, 0}, fmt::format("-o {}", e.what()));
   }
-  print_warnings(warnings);
+  print_warnings(drawing.warnings);
   return 0;
 }
 
