@@ -1,7 +1,9 @@
 #include "gantry/draw/scene.hpp"
 
+#ifndef GANTRY_NO_CAIRO
 #include <cairo-pdf.h>
 #include <cairo.h>
+#endif
 #include <fmt/format.h>
 
 #include <cmath>
@@ -92,6 +94,7 @@ struct SvgWriter {
   }
 };
 
+#ifndef GANTRY_NO_CAIRO
 // cairo drawing of the same primitives
 struct CairoWriter {
   cairo_t* cr;
@@ -167,8 +170,35 @@ void check(cairo_status_t status, const std::string& path) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(fmt::format("{}: cannot be written ({})", path, cairo_status_to_string(status)));
 }
+#endif
 
 }  // namespace
+
+#ifdef GANTRY_NO_CAIRO
+// Without cairo (the web build): DejaVu Sans' advance widths of the ASCII characters in 1/2048 em,
+// bold taken 9 % wider; the labels are laid out as with cairo to within a few tenths of a point.
+TextExtent measure_text(const std::string& text, double size, bool bold) {
+  static constexpr short kPunct[] = {651,  821,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024,
+                                     1716, 651,  739,  651,  690,  1303, 1303, 1303, 1303, 1303, 1303,
+                                     1303, 1303, 1303, 1303, 690,  690,  1716, 1716, 1716, 1087, 2048};  // ' ' to '@'
+  static constexpr short kUpper[] = {1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604,  604,  1343, 1141, 1767,
+                                     1532, 1612, 1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403};
+  static constexpr short kLower[] = {1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186, 569,  1995,
+                                     1298, 1253, 1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075};
+  double em = 0;
+  for (const unsigned char c : text) {
+    if (c >= ' ' && c <= '@')
+      em += kPunct[c - ' '];
+    else if (c >= 'A' && c <= 'Z')
+      em += kUpper[c - 'A'];
+    else if (c >= 'a' && c <= 'z')
+      em += kLower[c - 'a'];
+    else if (c < 0x80 || c >= 0xc0)  // another character (a UTF-8 lead byte): an average width
+      em += 1300;
+  }
+  return {em / 2048 * size * (bold ? 1.09 : 1.0), 0.928 * size, 0.236 * size};
+}
+#else
 
 TextExtent measure_text(const std::string& text, double size, bool bold) {
   // a 1x1 image surface is enough for the font's metrics; made once
@@ -182,6 +212,7 @@ TextExtent measure_text(const std::string& text, double size, bool bold) {
   cairo_font_extents(cr, &f);
   return {e.x_advance, f.ascent, f.descent};
 }
+#endif
 
 std::string render_svg(const Scene& scene) {
   SvgWriter w;
@@ -197,6 +228,15 @@ std::string render_svg(const Scene& scene) {
   return w.out + "</svg>\n";
 }
 
+#ifdef GANTRY_NO_CAIRO
+void render_png(const Scene&, const std::string& path, double) {
+  throw std::runtime_error(fmt::format("{}: PNG needs cairo, which this build leaves out", path));
+}
+
+void render_pdf(const Scene&, const std::string& path) {
+  throw std::runtime_error(fmt::format("{}: PDF needs cairo, which this build leaves out", path));
+}
+#else
 void render_png(const Scene& scene, const std::string& path, double scale) {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(scene.width * scale)),
@@ -221,6 +261,7 @@ void render_pdf(const Scene& scene, const std::string& path) {
   cairo_surface_finish(s.get());
   check(cairo_surface_status(s.get()), path);
 }
+#endif
 
 void write_scene(const Scene& scene, const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();

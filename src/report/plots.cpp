@@ -1,8 +1,10 @@
 #include "gantry/report/plots.hpp"
 
 #include <fmt/format.h>
+#ifndef GANTRY_NO_PLPLOT
 #include <plplot.h>
 #include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +19,7 @@
 namespace gantry {
 namespace {
 
+#ifndef GANTRY_NO_PLPLOT
 // the palette: black axes, then distinguishable line colours
 constexpr int kPalette[][3] = {{255, 255, 255}, {0, 0, 0},       {31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                                {214, 39, 40},   {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
@@ -78,6 +81,7 @@ std::string plot(double width, double height, Draw draw) {
   if (start == std::string::npos) throw std::runtime_error("PLplot wrote no SVG");
   return with_unique_ids(svg.substr(start));
 }
+#endif
 
 std::pair<double, double> padded(double lo, double hi) {
   if (!(hi > lo)) lo -= 1, hi += 1;
@@ -101,12 +105,104 @@ ScaledUnit si_scaled(double largest, const std::string& unit) {
   return {1e-3, "m" + unit};
 }
 
-std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
-                           const std::vector<double>& x, const std::vector<Series>& series) {
+namespace {
+
+// the smallest and largest value of the series, zero included, and the unit that shows them
+struct SeriesRange {
+  double lo = 0, hi = 0;
+  ScaledUnit unit;
+};
+SeriesRange series_range(const std::vector<Series>& series, const std::string& unit) {
   double lo = 0, hi = 0;
   for (const Series& s : series)
     for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
-  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), y_label);
+  return {lo, hi, si_scaled(std::max(std::abs(lo), std::abs(hi)), unit)};
+}
+
+}  // namespace
+
+#ifdef GANTRY_NO_PLPLOT
+// Without PLplot (the web build): the same charts as plain SVG, the axes' ends and zero labelled.
+namespace {
+
+constexpr const char* kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                   "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+std::string svg_open(double width, double height, const std::string& title) {
+  return fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.0f} )"
+                     R"({1:.0f}" font-family="DejaVu Sans, sans-serif" font-size="11"><rect width="100%" )"
+                     R"(height="100%" fill="#fff"/><text x="{2:.0f}" y="16" text-anchor="middle">{3}</text>)",
+                     width, height, width / 2, escaped(title));
+}
+
+}  // namespace
+
+std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                           const std::vector<double>& x, const std::vector<Series>& series) {
+  const auto [lo, hi, su] = series_range(series, y_label);
+  // (plain values: clang 14 lets no lambda capture a structured binding)
+  const std::pair<double, double> ys = padded(lo / su.factor, hi / su.factor);
+  const double y0 = ys.first, y1 = ys.second;
+  const double x0 = x.empty() ? 0 : x.front(), x1 = x.empty() ? 1 : std::max(x.back(), x0 + 1e-9);
+  constexpr double L = 70, R = 560, T = 30, B = 260;
+  const auto px = [&](double v) { return L + (v - x0) / (x1 - x0) * (R - L); };
+  const auto py = [&](double v) { return B - (v - y0) / (y1 - y0) * (B - T); };
+  std::string out = svg_open(720, 300, title);
+  out += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#000"/>)", L, T, R - L, B - T);
+  for (const double v : {y0, 0.0, y1})
+    out += fmt::format(R"(<text x="{}" y="{:.1f}" text-anchor="end">{:.4g}</text>)", L - 4, py(v) + 4, v);
+  out += fmt::format(R"(<text x="{}" y="{}">{:.4g}</text><text x="{}" y="{}" text-anchor="end">{:.4g}</text>)", L,
+                     B + 14, x0, R, B + 14, x1);
+  out += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle">{}</text>)", (L + R) / 2, B + 30, escaped(x_label));
+  out += fmt::format(R"svg(<text x="14" y="{}" transform="rotate(-90 14 {})" text-anchor="middle">{}</text>)svg",
+                     (T + B) / 2, (T + B) / 2, escaped(su.unit));
+  for (size_t i = 0; i < series.size(); ++i) {
+    std::string pts;
+    for (size_t j = 0; j < std::min(x.size(), series[i].y.size()); ++j)
+      pts += fmt::format("{:.1f},{:.1f} ", px(x[j]), py(series[i].y[j] / su.factor));
+    const char* c = kColors[i % std::size(kColors)];
+    out += fmt::format(R"(<polyline points="{}" fill="none" stroke="{}" stroke-width="1.5"/>)", pts, c);
+    out += fmt::format(R"(<text x="{}" y="{}" fill="{}">{}</text>)", R + 10, T + 14 * static_cast<double>(i + 1), c,
+                       escaped(series[i].name));
+  }
+  return out + "</svg>";
+}
+
+std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
+                            const std::vector<double>& min, const std::vector<double>& max) {
+  const size_t n = std::min({names.size(), min.size(), max.size()});
+  double lo = 0, hi = 0;
+  for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
+  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), unit);
+  const std::pair<double, double> xs = padded(lo / su.factor, hi / su.factor);
+  const double x0 = xs.first, x1 = xs.second;
+  const double height = 90 + 18 * static_cast<double>(n), L = 216, R = 662, T = 30;
+  const auto px = [&](double v) { return L + (v - x0) / (x1 - x0) * (R - L); };
+  std::string out = svg_open(720, height, title);
+  for (size_t i = 0; i < n; ++i) {
+    const double y = T + 18 * static_cast<double>(i), a = px(min[i] / su.factor), b = px(max[i] / su.factor);
+    out += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="12" fill="#1f77b4"/>)", a, y + 3,
+                       std::max(b - a, 0.5));
+    out += fmt::format(R"(<text x="{}" y="{:.1f}" text-anchor="end">{}</text>)", L - 6, y + 13, escaped(names[i]));
+  }
+  const double bottom = T + 18 * static_cast<double>(n);
+  out += fmt::format(R"(<line x1="{0:.1f}" x2="{0:.1f}" y1="{1}" y2="{2}" stroke="#d62728"/>)", px(0), T, bottom);
+  out += fmt::format(R"(<text x="{}" y="{}">{:.4g}</text><text x="{}" y="{}" text-anchor="end">{:.4g}</text>)", L,
+                     bottom + 14, x0, R, bottom + 14, x1);
+  out +=
+      fmt::format(R"(<text x="{}" y="{}" text-anchor="middle">{}</text>)", (L + R) / 2, bottom + 30, escaped(su.unit));
+  return out + "</svg>";
+}
+#else
+std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                           const std::vector<double>& x, const std::vector<Series>& series) {
+  const auto [lo, hi, su] = series_range(series, y_label);
   std::vector<Series> scaled = series;
   for (Series& s : scaled)
     for (double& v : s.y) v /= su.factor;
@@ -177,5 +273,7 @@ std::string range_chart_svg(const std::string& title, const std::string& unit, c
     plline(2, zx, zy);
   });
 }
+
+#endif
 
 }  // namespace gantry

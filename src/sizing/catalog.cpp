@@ -1,6 +1,8 @@
 #include "gantry/sizing/catalog.hpp"
 
+#ifndef GANTRY_NO_LIBCSV
 #include <csv.h>
+#endif
 #include <fmt/format.h>
 
 #include <charconv>
@@ -10,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "gantry/core/number_chars.hpp"
 #include "gantry/core/spelling.hpp"
 #include "gantry/core/units.hpp"
 
@@ -147,6 +150,51 @@ struct Cell {
   SourcePosition at;
 };
 
+#ifdef GANTRY_NO_LIBCSV
+// Without libcsv (the web build, which reads the embedded catalogs only): RFC 4180 cells, a quoted
+// cell's "" a quote, each cell with the position of its first byte.
+std::vector<std::vector<Cell>> parse_cells(std::string_view text, const std::string& file) {
+  std::vector<std::vector<Cell>> rows;
+  std::vector<Cell> row;
+  SourcePosition pos{file, 1, 1};
+  size_t i = 0;
+  const auto advance = [&] {
+    if (text[i++] == '\n')
+      ++pos.line, pos.column = 1;
+    else
+      ++pos.column;
+  };
+  while (i < text.size()) {
+    Cell cell{"", pos};
+    if (text[i] == '"') {
+      const SourcePosition open = pos;
+      advance();
+      for (;;) {
+        if (i >= text.size())
+          throw InputError(open, "an unterminated quote, expected every quoted cell to end with a quote");
+        if (text[i] == '"' && (i + 1 >= text.size() || text[i + 1] != '"')) break;
+        if (text[i] == '"') advance();
+        cell.text += text[i];
+        advance();
+      }
+      advance();
+    }
+    while (i < text.size() && text[i] != ',' && text[i] != '\n') {
+      cell.text += text[i];
+      advance();
+    }
+    row.push_back(std::move(cell));
+    const bool row_ends = i >= text.size() || text[i] == '\n';
+    if (i < text.size()) advance();
+    if (row_ends) {
+      // blank lines start nothing, as with libcsv
+      if (!(row.size() == 1 && row[0].text.find_first_not_of(" \t\r") == std::string::npos)) rows.push_back(row);
+      row.clear();
+    }
+  }
+  return rows;
+}
+#else
 // libcsv delivers fields and row ends through callbacks; feeding it one byte at a time tells where
 // each field started, which the error messages need.
 struct Collector {
@@ -201,6 +249,7 @@ std::vector<std::vector<Cell>> parse_cells(std::string_view text, const std::str
   if (end != 0) throw InputError(pos, "an unterminated quote, expected every quoted cell to end with a quote");
   return c.rows;
 }
+#endif
 
 bool blank(const std::vector<Cell>& row) {
   for (const Cell& cell : row)
@@ -271,7 +320,7 @@ Column header_column(const Cell& cell, const std::string& kind) {
 double number_in(const Cell& cell, const Column& col) {
   const std::string t = trimmed(cell.text);
   double v = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  const auto [end, ec] = double_from_chars(t.data(), t.data() + t.size(), v);
   if (ec != std::errc{} || end != t.data() + t.size() || !std::isfinite(v))
     throw InputError(
         cell.at, fmt::format("column '{}': '{}' is not a number, expected a finite number{}", col.name, t,
