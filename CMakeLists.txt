@@ -17,20 +17,25 @@ if(GANTRY_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
-# every dependency comes from a Debian package (see README)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(tomlplusplus REQUIRED)
-find_package(fmt REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-# libcsv (Debian libcsv-dev) reads the component catalogs; it ships no CMake package
-find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
-find_library(CSV_LIBRARY csv REQUIRED)
-# cairo (Debian libcairo2-dev) renders the calculus scheme to PNG and PDF
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
-# PLplot (Debian libplplot-dev) draws the report's charts with its SVG device
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+if(EMSCRIPTEN)
+  # the web page (emcmake cmake --preset web, docs/web.md): the header-only dependencies only
+  include(cmake/web.cmake)
+else()
+  # every dependency comes from a Debian package (see README)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(tomlplusplus REQUIRED)
+  find_package(fmt REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  # libcsv (Debian libcsv-dev) reads the component catalogs; it ships no CMake package
+  find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+  find_library(CSV_LIBRARY csv REQUIRED)
+  # cairo (Debian libcairo2-dev) renders the calculus scheme to PNG and PDF
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf)
+  # PLplot (Debian libplplot-dev) draws the report's charts with its SVG device
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+endif()
 
 set(GANTRY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -119,8 +124,13 @@ add_library(gantry::loads ALIAS gantry_loads)
 target_include_directories(gantry_loads PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 set_target_properties(gantry_loads PROPERTIES EXPORT_NAME loads)
-target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CSV_LIBRARY})
-target_include_directories(gantry_loads PRIVATE ${CSV_INCLUDE_DIR})
+target_link_libraries(gantry_loads PUBLIC Eigen3::Eigen fmt::fmt PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+if(EMSCRIPTEN)
+  target_compile_definitions(gantry_loads PRIVATE GANTRY_NO_LIBCSV)
+else()
+  target_link_libraries(gantry_loads PRIVATE ${CSV_LIBRARY})
+  target_include_directories(gantry_loads PRIVATE ${CSV_INCLUDE_DIR})
+endif()
 target_compile_options(gantry_loads PRIVATE ${GANTRY_WARNINGS})
 # The library never reads errno: without it, sqrt compiles to one instruction with no call on a
 # negative argument, and a sin and a cos of the same angle to one sincos.
@@ -130,7 +140,7 @@ endif()
 # The hot steps of an evaluation are compiled for x86-64 and x86-64-v3 and picked at load time
 # (src/loads/unchecked.hpp); OFF keeps the baseline version only.
 option(GANTRY_HOT_CLONES "compile the evaluation's hot steps for x86-64-v3 too, picked at load time" ON)
-if(NOT GANTRY_HOT_CLONES)
+if(NOT GANTRY_HOT_CLONES OR EMSCRIPTEN)
   target_compile_definitions(gantry_loads PRIVATE GANTRY_NO_HOT_CLONES)
 endif()
 target_compile_features(gantry_loads PUBLIC cxx_std_20)
@@ -151,8 +161,16 @@ add_library(gantry_report
   src/report/report.cpp)
 add_library(gantry::report ALIAS gantry_report)
 set_target_properties(gantry_report PROPERTIES EXPORT_NAME report)
-target_link_libraries(gantry_report PUBLIC gantry::loads PRIVATE PkgConfig::CAIRO PkgConfig::PLPLOT)
+target_link_libraries(gantry_report PUBLIC gantry::loads)
 target_compile_options(gantry_report PRIVATE ${GANTRY_WARNINGS})
+if(EMSCRIPTEN)
+  # the page's own SVG: approximate text metrics for the scheme's labels, plain SVG charts
+  target_compile_definitions(gantry_report PRIVATE GANTRY_NO_CAIRO GANTRY_NO_PLPLOT)
+  # the engine for the page (web/): gantry.js with the wasm inside, and the page beside it
+  include(cmake/web_page.cmake)
+  return()
+endif()
+target_link_libraries(gantry_report PRIVATE PkgConfig::CAIRO PkgConfig::PLPLOT)
 
 add_executable(gantry apps/gantry/main.cpp apps/gantry/cli_state.cpp apps/gantry/commands.cpp)
 target_link_libraries(gantry PRIVATE gantry::loads gantry::report CLI11::CLI11 nlohmann_json::nlohmann_json)
