@@ -119,6 +119,14 @@ SeriesRange series_range(const std::vector<Series>& series, const std::string& u
   return {lo, hi, si_scaled(std::max(std::abs(lo), std::abs(hi)), unit)};
 }
 
+// the same for the first n bars from min[i] to max[i]
+SeriesRange bars_range(size_t n, const std::vector<double>& min, const std::vector<double>& max,
+                       const std::string& unit) {
+  double lo = 0, hi = 0;
+  for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
+  return {lo, hi, si_scaled(std::max(std::abs(lo), std::abs(hi)), unit)};
+}
+
 }  // namespace
 
 #ifdef GANTRY_NO_PLPLOT
@@ -177,9 +185,7 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});
-  double lo = 0, hi = 0;
-  for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
-  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), unit);
+  const auto [lo, hi, su] = bars_range(n, min, max, unit);
   const std::pair<double, double> xs = padded(lo / su.factor, hi / su.factor);
   const double x0 = xs.first, x1 = xs.second;
   const double height = 90 + 18 * static_cast<double>(n), L = 216, R = 662, T = 30;
@@ -243,9 +249,7 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});
-  double lo = 0, hi = 0;
-  for (size_t i = 0; i < n; ++i) lo = std::min(lo, min[i]), hi = std::max(hi, max[i]);
-  const ScaledUnit su = si_scaled(std::max(std::abs(lo), std::abs(hi)), unit);
+  const auto [lo, hi, su] = bars_range(n, min, max, unit);
   const double height = 90 + 18 * static_cast<double>(n);
   return plot(720, height, [&] {
     const auto [x0, x1] = padded(lo / su.factor, hi / su.factor);
