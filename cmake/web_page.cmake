@@ -1,7 +1,7 @@
 # The page (web/, docs/web.md): gantry.js holds the engine compiled to WebAssembly with the wasm
 # inside it (SINGLE_FILE: a page opened from file:// may not fetch a .wasm beside it), beside
 # index.html, the page's script and style, and the examples as a script; the folder build/web/.
-set(GANTRY_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web)
+set(GANTRY_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "the folder of the page")
 add_executable(gantry_web web/bindings.cpp apps/gantry/cli_state.cpp apps/gantry/commands.cpp)
 target_include_directories(gantry_web PRIVATE apps/gantry)
 target_link_libraries(gantry_web PRIVATE gantry::loads gantry::report nlohmann_json::nlohmann_json)

@@ -145,18 +145,19 @@ function buildSliders() {
     };
     show();
     a.show = show;
-    pos.oninput = () => { page.state[a.name].pos = +pos.value; show(); evaluateState(); };
+    pos.oninput = () => { page.state[a.name].pos = +pos.value; show(); scheduleState(); };
     sense.oninput = () => {
       page.state[a.name].accel = sense.value === "1" ? "+" : sense.value === "-1" ? "-" : "0";
       show();
-      evaluateState();
+      scheduleState();
     };
     box.append(name, pos, posText, sense, accelText);
   }
 }
 
-function resetState(axes) {
-  const same = axes.length === page.axes.length && axes.every((a, i) => a.name === page.axes[i].name);
+function resetState(axes, views) {
+  const same = axes.length === page.axes.length && axes.every((a, i) => a.name === page.axes[i].name) &&
+               views.join() === (page.views || []).join();
   const old = page.state;
   page.axes = axes;
   page.state = {};
@@ -166,7 +167,7 @@ function resetState(axes) {
     page.state[a.name] = {pos, accel: keep ? old[a.name].accel : "+", vel: keep ? old[a.name].vel : 0};
   }
   if (!same) {
-    const views = ["front", "side", "top"].concat(axes.map(a => "rollers-" + a.name));
+    page.views = views;
     if (!views.includes(page.view)) page.view = "front";
     $("views").innerHTML = "";
     for (const v of views) {
@@ -218,6 +219,12 @@ function loadsTable(j) {
   for (const axis in j.guides)
     if (!j.guides[axis].balanced) h += `<p class="fail">the rollers of axis ${axis} cannot hold the load: it tips</p>`;
   return h;
+}
+
+// a slider's moves that arrive while an evaluation runs: one evaluation after it, at the latest state
+function scheduleState() {
+  if (page.pending) return;
+  page.pending = setTimeout(() => { page.pending = 0; evaluateState(); }, 0);
 }
 
 // loads and scheme at the sliders' state: what a slider's move recomputes
@@ -343,9 +350,16 @@ function recompute() {
   const axes = run("axes");
   if (!axes.ok) { setError(axes.error); return; }
   page.lastError = null;
-  resetState(JSON.parse(axes.output));
-  const t = run("time");
-  if (t.ok) page.evalMs = t.evaluation_ms;
+  resetState(JSON.parse(axes.output), axes.views);
+  // the engine's time, and again once the browser has compiled its hot code fully
+  const measure = () => {
+    const t = run("time");
+    if (t.ok) page.evalMs = t.evaluation_ms;
+    showTiming();
+  };
+  measure();
+  clearTimeout(page.remeasure);
+  page.remeasure = setTimeout(measure, 2000);
   page.stale = {envelope: true, cycle: true, sizing: true};
   evaluateState();
   refreshTab();

@@ -6,6 +6,7 @@
 #include <emscripten/bind.h>
 
 #include <chrono>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -50,16 +51,30 @@ StateOptions state_options(const json& o) {
   return s;
 }
 
-// the mean time of one corrected evaluation of the scenario in its reference pose [ms]
+// the time of one corrected evaluation of the scenario [ms], over 64 states spread over the
+// axes' ranges with every axis at its acceleration limit in either sense (never the same state
+// twice in a row, so that no warm start of the rollers' solution is reused unchanged)
 double evaluation_ms(const Model& model) {
   Data data(model);
-  std::vector<std::string> ignored;
-  const State state = parse_state(model, StateOptions{}, ignored);
-  constexpr int kRuns = 2000;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < kRuns; ++i) evaluate_loads(model, state, data);
-  const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
-  return dt.count() / kRuns;
+  std::vector<State> states(64, State::rest(model));
+  for (size_t i = 0; i < states.size(); ++i)
+    for (int k = 0; k < model.n_axes(); ++k) {
+      const Axis& axis = model.axes[k];
+      const double share = static_cast<double>((i * 37 + static_cast<size_t>(k) * 11) % 64) / 63;
+      states[i].q[k] = axis.range_min + share * (axis.range_max - axis.range_min);
+      states[i].a[k] = ((i >> k) & 1) ? axis.a_max : -axis.d_max;
+    }
+  // the best of three batches: the page's clock is coarse (0.1 ms in Chromium), and the machine
+  // may be busy with other work
+  constexpr int kRuns = 8192;
+  double best = std::numeric_limits<double>::infinity();
+  for (int batch = 0; batch < 3; ++batch) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kRuns; ++i) evaluate_loads(model, states[static_cast<size_t>(i) % states.size()], data);
+    const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
+    best = std::min(best, dt.count() / kRuns);
+  }
+  return best;
 }
 
 json run_command(const std::string& command, const std::string& text, const std::string& file, const json& o) {
@@ -109,7 +124,8 @@ json run_command(const std::string& command, const std::string& text, const std:
     ro.input_warnings = counted_once(c.warnings);
     out["output"] = report_html(c.model, catalogs_for(""), ro);
   } else if (command == "axes") {
-    // what the page's sliders need: each axis' range from the reference pose, in SI units
+    // what the page's sliders need: each axis' range from the reference pose, in SI units, and the
+    // scheme's views
     json axes = json::array();
     for (const Axis& a : c.model.axes)
       axes.push_back({{"name", a.name},
@@ -117,6 +133,7 @@ json run_command(const std::string& command, const std::string& text, const std:
                       {"range", {a.range_min, a.range_max}},
                       {"range_text", range_text(a)}});
     out["output"] = axes.dump();
+    out["views"] = scheme_views(c.model);
   } else if (command == "time") {
     out["evaluation_ms"] = evaluation_ms(c.model);
   } else {
