@@ -33,13 +33,14 @@ add_test(NAME install_consumer
                  ${CMAKE_CURRENT_BINARY_DIR}/install_work ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" ${CMAKE_BUILD_TYPE})
 set_tests_properties(install_consumer PROPERTIES PASS_REGULAR_EXPRESSION "O3 My = 2318\\.3 N\\*m" TIMEOUT 600)
 # the page (web/, scripts/build-web.sh builds build/web): its engine under Node and the page in
-# headless Chromium, each against the gantry command; skipped when the page is not built, and
+# headless Chromium (driven through Node's WebSocket, experimental in Node 20), each against the
+# gantry command; skipped when the page is not built, and
 # left to the release build
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "fsanitize")
   foreach(test bindings app)
     add_test(NAME web_${test}
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${test}_test.js $<TARGET_FILE:gantry>
+             COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/web/${test}_test.js $<TARGET_FILE:gantry>
                      ${PROJECT_SOURCE_DIR}/build/web ${PROJECT_SOURCE_DIR})
     set_tests_properties(web_${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()

@@ -1,11 +1,11 @@
 // The page (web/) in headless Chromium, opened from file://: a copy of build/web with a probe
-// script added runs the user's steps and writes what it saw into the page, which Chromium dumps.
+// script added runs the user's steps and writes what it saw into the page, where the test reads it.
 // It loads without console errors; its FP 4 table and loads JSON equal gantry loads --format
 // json; a mass typed changes the table to the command's numbers for that text; a bad unit is
 // marked at its line with the command's message; a slider moves the scheme; the report downloads.
-// Usage: node app_test.js GANTRY WEB_DIR SOURCE_DIR
+// Usage: node --experimental-websocket app_test.js GANTRY WEB_DIR SOURCE_DIR
 "use strict";
-const fs = require("fs"), os = require("os"), path = require("path"), {spawnSync} = require("child_process");
+const fs = require("fs"), os = require("os"), path = require("path"), {spawn, spawnSync} = require("child_process");
 const {compare} = require("./compare.js");
 
 const [gantry, webDir, sourceDir] = process.argv.slice(2).map(p => path.resolve(p));
@@ -54,6 +54,7 @@ async function steps() {
   const slider = document.querySelector("#state input.pos:not([disabled])");
   slider.value = slider.max;
   slider.dispatchEvent(new Event("input"));
+  await sleep(300);  // the page evaluates once the input events are handled
   seen.slider = {axis: slider.dataset.axis, moved: document.getElementById("scheme").innerHTML !== before};
   document.getElementById("report").click();
   const report = blobs.length ? await blobs[blobs.length - 1].text() : "";
@@ -66,25 +67,67 @@ async function steps() {
 steps().catch(e => seen.errors.push("probe: " + e));
 </script>`;
 
+// Chromium in real time, driven through its DevTools protocol (Node's WebSocket): a virtual time
+// budget can run out while the engine's wasm is still compiling on a busy machine
+async function runPage(index, profile) {
+  const port = 9300 + (process.pid % 600);
+  const chrome = spawn("chromium", ["--headless", "--no-sandbox", "--disable-gpu", `--user-data-dir=${profile}`,
+                                    `--remote-debugging-port=${port}`, "--window-size=1400,900", "about:blank"],
+                       {stdio: "ignore"});
+  const sleep = ms => new Promise(r => setTimeout(r, ms));
+  try {
+    let url;
+    for (let i = 0; i < 200 && !url; ++i) {
+      await sleep(300);
+      try {
+        const list = await (await fetch(`http://127.0.0.1:${port}/json`)).json();
+        const p = list.find(x => x.type === "page");
+        if (p) url = p.webSocketDebuggerUrl;
+      } catch (e) {}
+    }
+    if (!url) return {error: "chromium did not answer"};
+    const sock = new WebSocket(url);
+    await new Promise((r, j) => { sock.onopen = r; sock.onerror = j; });
+    let id = 0;
+    const waiting = {}, errors = [];
+    sock.onmessage = m => {
+      const d = JSON.parse(m.data);
+      if (d.id && waiting[d.id]) waiting[d.id](d);
+      if (d.method === "Runtime.exceptionThrown") errors.push("uncaught: " + JSON.stringify(d.params.exceptionDetails.text));
+      if (d.method === "Runtime.consoleAPICalled" && d.params.type === "error")
+        errors.push("console.error: " + d.params.args.map(a => a.value).join(" "));
+      if (d.method === "Log.entryAdded" && d.params.entry.level === "error") errors.push("log: " + d.params.entry.text);
+    };
+    const send = (method, params) => new Promise(r => { waiting[++id] = r; sock.send(JSON.stringify({id, method, params})); });
+    await send("Runtime.enable");
+    await send("Log.enable");
+    await send("Page.navigate", {url: "file://" + index});
+    for (let i = 0; i < 600; ++i) {
+      await sleep(250);
+      const r = await send("Runtime.evaluate", {expression: 'document.getElementById("probe") ? document.getElementById("probe").textContent : ""', returnByValue: true});
+      const text = r.result && r.result.result ? r.result.result.value : "";
+      if (text) return {seen: JSON.parse(text), errors};
+    }
+    return {error: "the probe did not end in 150 s", errors};
+  } finally {
+    chrome.kill();
+  }
+}
+
 const dir = fs.mkdtempSync(path.join(os.tmpdir(), "gantry-page-"));
 fs.cpSync(webDir, path.join(dir, "web"), {recursive: true});
 const index = path.join(dir, "web", "index.html");
 fs.writeFileSync(index, fs.readFileSync(index, "utf8").replace("</body>", probe + "\n</body>"));
-const r = spawnSync("timeout", ["180", "chromium", "--headless", "--no-sandbox", "--disable-gpu",
-  `--user-data-dir=${path.join(dir, "profile")}`, "--enable-logging=stderr", "--log-level=0",
-  "--window-size=1400,900", "--virtual-time-budget=60000", "--dump-dom", "file://" + index],
-  {encoding: "utf8", maxBuffer: 1 << 28});
-const m = /<pre id="probe">([^<]*)<\/pre>/.exec(r.stdout || "");
+runPage(index, path.join(dir, "profile")).then(result => {
 let failures = 0;
 function check(ok, what) {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
   if (!ok) ++failures;
 }
-check(m, "the probe ran to its end" + (m ? "" : `: ${(r.stderr || "").split("\n").filter(l => /CONSOLE|rror/.test(l)).slice(0, 5).join(" | ")}`));
-if (m) {
-  const seen = JSON.parse(m[1].replace(/&quot;/g, '"').replace(/&lt;/g, "<").replace(/&gt;/g, ">").replace(/&amp;/g, "&"));
-  const consoleErrors = (r.stderr || "").split("\n").filter(l => /CONSOLE\(\d+\)|Uncaught/.test(l) && /rror/.test(l));
-  check(seen.errors.length === 0 && consoleErrors.length === 0, `no console errors ${seen.errors.concat(consoleErrors).join(" | ")}`);
+check(result.seen, "the probe ran to its end" + (result.seen ? "" : `: ${result.error} ${(result.errors || []).join(" | ")}`));
+if (result.seen) {
+  const seen = result.seen;
+  check(seen.errors.length === 0 && result.errors.length === 0, `no console errors ${seen.errors.concat(result.errors).join(" | ")}`);
   const cli = (args, text) => {
     let cwd = sourceDir;
     if (text !== undefined) {
@@ -122,3 +165,4 @@ if (m) {
 fs.rmSync(dir, {recursive: true, force: true});
 console.log(failures ? `${failures} failed` : "all passed");
 process.exit(failures ? 1 : 0);
+});
