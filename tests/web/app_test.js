@@ -2,7 +2,8 @@
 // script added runs the user's steps and writes what it saw into the page, where the test reads it.
 // It loads without console errors; its FP 4 table and loads JSON equal gantry loads --format
 // json; a mass typed changes the table to the command's numbers for that text; a bad unit is
-// marked at its line with the command's message; a slider moves the scheme; the report downloads.
+// marked at its line with the command's message; a slider moves the scheme; a click on an
+// envelope extreme gives the command's loads there; the report downloads.
 // Usage: node --experimental-websocket app_test.js GANTRY WEB_DIR SOURCE_DIR
 "use strict";
 const fs = require("fs"), os = require("os"), path = require("path"), {spawn, spawnSync} = require("child_process");
@@ -56,6 +57,14 @@ async function steps() {
   slider.dispatchEvent(new Event("input"));
   await sleep(300);  // the page evaluates once the input events are handled
   seen.slider = {axis: slider.dataset.axis, moved: document.getElementById("scheme").innerHTML !== before};
+  // an envelope extreme clicked: the sliders go to its configuration, the loads are there
+  document.querySelector('#tabs button[data-tab="envelope"]').click();
+  const extreme = document.querySelector('#envelope td.pick[data-end="max"]');
+  seen.extreme = {command: JSON.parse(run("envelope").output).quantities[+extreme.dataset.i].max_command};
+  extreme.click();
+  await sleep(300);
+  seen.extreme.loads = JSON.parse(page.loadsJson);
+  seen.extreme.tab = page.tab;
   document.getElementById("report").click();
   const report = blobs.length ? await blobs[blobs.length - 1].text() : "";
   seen.report = {name: seen.downloaded, length: report.length, html: /^<!doctype html>/i.test(report)};
@@ -158,6 +167,12 @@ if (result.seen) {
         `a bad unit is marked at line ${line}: ${JSON.stringify(seen.error)} (the command: ${message})`);
   check(seen.recovered, "the text put right clears the error");
   check(seen.slider.moved, `moving the ${seen.slider.axis} slider redraws the scheme`);
+  // the loads at the extreme, by the command the page's envelope gives for it
+  const args = seen.extreme.command.split(" ").slice(1);
+  const atExtreme = JSON.parse(cli(args.slice(0, 1).concat(args.slice(2), ["--format", "json"]), fp4).stdout);
+  const extremeDiffs = compare(seen.extreme.loads, atExtreme, 1e-12);
+  check(seen.extreme.tab === "loads" && extremeDiffs.length === 0,
+        `a click on an envelope maximum gives the loads of ${seen.extreme.command} ${extremeDiffs.slice(0, 2).join("; ")}`);
   check(seen.report.html && seen.report.length > 10000 && /\.html$/.test(seen.report.name || ""),
         `the report downloads: ${JSON.stringify(seen.report)}`);
   console.log(`the page's timing: ${seen.timing}`);
