@@ -319,7 +319,8 @@ function showSizing() {
     for (const c of j.axes[axis].components)
       for (const k of c.checks)
         h += `<tr><td class="name">${axis}</td><td class="name">${c.kind} ${c.id}</td><td class="name">${k.check}</td>` +
-             `<td>${fmt(k.value, 3)}</td><td>${fmt(k.limit, 3)}</td><td>${k.unit}</td><td>${fmt(k.margin * 100)} %</td>` +
+             `<td>${fmt(k.value, 3)}</td><td>${fmt(k.limit, 3)}</td><td>${k.unit}</td>` +
+             `<td>${typeof k.margin === "number" ? fmt(k.margin * 100) + " %" : ""}</td>` +
              `<td class="name ${k.pass ? "pass" : "fail"}">${k.pass ? "pass" : "fail"}</td></tr>`;
   h += "</table><h3>Bill of materials</h3><table id='bom'><tr><th class='name'>axis</th><th class='name'>kind</th>" +
        "<th class='name'>id</th><th class='name'>catalog</th><th>qty</th><th>mass [kg]</th></tr>";
