@@ -102,6 +102,12 @@ class LabelPlacer {
     for (const Rect& p : placed_)
       if (r.overlaps(p)) return true;
     for (const auto& [a, b] : segments_) {
+      // no point of a segment lies in a box apart from the segment's own (the margin covers the
+      // rounding of the points below): most segments are skipped without their points
+      constexpr double kRounding = 1e-6;
+      if (r.x1 < std::min(a.x(), b.x()) - kRounding || r.x0 > std::max(a.x(), b.x()) + kRounding ||
+          r.y1 < std::min(a.y(), b.y()) - kRounding || r.y0 > std::max(a.y(), b.y()) + kRounding)
+        continue;
       const double len = (b - a).norm();
       for (double t = 0; t <= len; t += 1.5)
         if (r.contains(a + (len > 0 ? t / len : 0) * (b - a))) return true;
