@@ -241,19 +241,22 @@ function evaluateState() {
   $("loads").innerHTML = loadsTable(j);
   if (scheme.ok) $("scheme").innerHTML = scheme.output.replace(/^<\?xml[^>]*>\s*/, "");
   setError(null, loads.warnings);
-  page.pageMs = t1 - t0;
+  page.engineMs = t1 - t0;
+  page.redrawMs = performance.now() - t0;
   showTiming();
 }
 
 function showTiming() {
+  const ms = v => (v !== undefined ? v.toFixed(1) + " ms" : "–");
   $("timing").textContent = `evaluation ${page.evalMs !== undefined ? (page.evalMs * 1000).toFixed(1) + " µs" : "–"}` +
-                            ` · loads+scheme ${page.pageMs !== undefined ? page.pageMs.toFixed(2) + " ms" : "–"}`;
+                            ` · redraw ${ms(page.redrawMs)} (engine ${ms(page.engineMs)})`;
 }
 
 function setError(error, warnings) {
+  const changed = JSON.stringify(error) !== JSON.stringify(page.lastError);
   page.lastError = error;
   showMessages(error, warnings);
-  drawGutter();
+  if (changed) drawGutter();
   $("status").textContent = error ? "error" : "ok";
   $("right").style.opacity = error ? 0.5 : 1;
 }
@@ -350,7 +353,6 @@ function refreshTab() {
 function recompute() {
   const axes = run("axes");
   if (!axes.ok) { setError(axes.error); return; }
-  page.lastError = null;
   resetState(JSON.parse(axes.output), axes.views);
   // the engine's time, and again once the browser has compiled its hot code fully
   const measure = () => {
