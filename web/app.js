@@ -371,6 +371,7 @@ function recompute() {
 function setText(text, file) {
   $("editor").value = text;
   page.file = file;
+  drawGutter();
   recompute();
 }
 

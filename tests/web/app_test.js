@@ -41,6 +41,8 @@ async function steps() {
   while (document.body.dataset.ready !== "1") await sleep(50);
   const ed = document.getElementById("editor"), fp4 = ed.value;
   seen.table = table();
+  seen.lineNumbers = document.getElementById("gutter").textContent.split("\\n").filter(x => x).length;
+  seen.lines = ed.value.split("\\n").length;
   seen.loads = JSON.parse(page.loadsJson);
   seen.timing = document.getElementById("timing").textContent;
   await type(fp4.replace('object = "80 kg"', 'object = "120 kg"'));
@@ -166,6 +168,7 @@ if (result.seen) {
   check(seen.error.message === message && seen.error.gutter === line && seen.error.mark === line,
         `a bad unit is marked at line ${line}: ${JSON.stringify(seen.error)} (the command: ${message})`);
   check(seen.recovered, "the text put right clears the error");
+  check(seen.lineNumbers === seen.lines, `the editor numbers its ${seen.lines} lines (${seen.lineNumbers})`);
   check(seen.slider.moved, `moving the ${seen.slider.axis} slider redraws the scheme`);
   // the loads at the extreme, by the command the page's envelope gives for it
   const args = seen.extreme.command.split(" ").slice(1);
