@@ -10,7 +10,7 @@ function(gantry_test name)
 endfunction()
 
 include(GoogleTest)
-gantry_test(core_tests core/types_test.cpp core/units_test.cpp core/decimal_test.cpp core/diagnostics_test.cpp core/spelling_test.cpp)
+gantry_test(core_tests core/types_test.cpp core/units_test.cpp core/decimal_test.cpp core/diagnostics_test.cpp core/spelling_test.cpp core/number_chars_test.cpp)
 gantry_test(io_tests io/scenario_test.cpp)
 gantry_test(model_tests model/finalize_test.cpp model/uncertain_test.cpp)
 gantry_test(loads_tests loads/roller_solver_test.cpp loads/evaluate_test.cpp loads/kinematics_test.cpp loads/distribution_test.cpp loads/quantities_test.cpp loads/batch_test.cpp loads/paper_method_test.cpp loads/paper_input_test.cpp loads/fp4_reference_test.cpp loads/envelope_test.cpp loads/body_loads_test.cpp loads/preconditions_test.cpp)

@@ -12,11 +12,10 @@
 
 namespace gantry {
 
-inline std::from_chars_result double_from_chars(const char* first, const char* last, double& value) {
-#if defined(__cpp_lib_to_chars) || !defined(_LIBCPP_VERSION)
-  return std::from_chars(first, last, value);
-#else
-  // the longest run that can belong to a decimal number, or inf / nan after a minus
+// from_chars of a double through strtod: the longest run that can belong to a decimal number,
+// or inf / nan after a minus, is copied and read (tests/core/number_chars_test.cpp holds it to
+// std::from_chars)
+inline std::from_chars_result strtod_from_chars(const char* first, const char* last, double& value) {
   const char* p = first;
   if (p < last && *p == '-') ++p;
   const bool word = p < last && (*p == 'i' || *p == 'I' || *p == 'n' || *p == 'N');
@@ -27,7 +26,7 @@ inline std::from_chars_result double_from_chars(const char* first, const char* l
   while (p < last && allowed(*p)) ++p;
   std::string text(first, p);
   // "0x" is a zero followed by an x for from_chars
-  if (const size_t x = text.find_first_of("xX"); x != std::string::npos) text.resize(x);
+  if (const size_t x = text.find_first_of("xX"); x != std::string::npos && !word) text.resize(x);
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
@@ -37,6 +36,13 @@ inline std::from_chars_result double_from_chars(const char* first, const char* l
   if (errno == ERANGE) return {first + used, std::errc::result_out_of_range};
   value = v;
   return {first + used, std::errc{}};
+}
+
+inline std::from_chars_result double_from_chars(const char* first, const char* last, double& value) {
+#if defined(__cpp_lib_to_chars) || !defined(_LIBCPP_VERSION)
+  return std::from_chars(first, last, value);
+#else
+  return strtod_from_chars(first, last, value);
 #endif
 }
 
