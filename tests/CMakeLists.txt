@@ -10,7 +10,7 @@ function(gantry_test name)
 endfunction()
 
 include(GoogleTest)
-gantry_test(core_tests core/types_test.cpp core/units_test.cpp core/decimal_test.cpp core/diagnostics_test.cpp core/spelling_test.cpp)
+gantry_test(core_tests core/types_test.cpp core/units_test.cpp core/decimal_test.cpp core/diagnostics_test.cpp core/spelling_test.cpp core/number_chars_test.cpp)
 gantry_test(io_tests io/scenario_test.cpp io/text_file_test.cpp)
 gantry_test(model_tests model/finalize_test.cpp model/uncertain_test.cpp model/inertia_test.cpp)
 gantry_test(loads_tests loads/roller_solver_test.cpp loads/evaluate_test.cpp loads/kinematics_test.cpp loads/distribution_test.cpp loads/quantities_test.cpp loads/batch_test.cpp loads/paper_method_test.cpp loads/paper_input_test.cpp loads/fp4_reference_test.cpp loads/envelope_test.cpp loads/body_loads_test.cpp loads/preconditions_test.cpp)
@@ -41,3 +41,16 @@ add_test(NAME install_consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install_work ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_FLAGS}" ${CMAKE_BUILD_TYPE})
 set_tests_properties(install_consumer PROPERTIES PASS_REGULAR_EXPRESSION "O3 My = 2318\\.3 N\\*m" TIMEOUT 600)
+# the page (web/, scripts/build-web.sh builds build/web): its engine under Node and the page in
+# headless Chromium (driven through Node's WebSocket, experimental in Node 20), each against the
+# gantry command; skipped when the page is not built, and
+# left to the release build
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND NOT CMAKE_CXX_FLAGS MATCHES "fsanitize")
+  foreach(test bindings app)
+    add_test(NAME web_${test}
+             COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/web/${test}_test.js $<TARGET_FILE:gantry>
+                     ${PROJECT_SOURCE_DIR}/build/web ${PROJECT_SOURCE_DIR})
+    set_tests_properties(web_${test} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
+endif()
