@@ -304,11 +304,16 @@ std::string size_json(const PyModel& m, const std::string& catalog, const std::s
 
 // gantry design --format json [--fastest]
 std::string design_json(const PyModel& m, const std::string& catalog, const std::string& rate_text, bool fastest,
-                        bool part_masses) {
+                        bool part_masses, int top, const std::string& rank, int payload_map, double payload_offset) {
   gantry::DesignOptions options;
   options.run.rate = parse_rate(rate_text, "gantry design");
   options.run.part_masses = part_masses;
   options.fastest = fastest;
+  options.top = top > 0 ? top : 100;
+  if (rank == "mass") options.ranking = gantry::PartRanking::mass;
+  if (rank == "price") options.ranking = gantry::PartRanking::price;
+  options.payload_map = payload_map;
+  options.payload_offset = payload_offset;
   py::gil_scoped_release release;
   const gantry::CatalogSet catalogs = catalogs_for(catalog);
   const gantry::DesignResult d = gantry::design_robot(m.model, catalogs, options);
@@ -454,7 +459,7 @@ PYBIND11_MODULE(_core, mod) {
   mod.def("envelope", &envelope, py::arg("model"), py::arg("tolerance"));
   mod.def("cycle", &cycle, py::arg("model"), py::arg("rate"));
   mod.def("design_json", &design_json, py::arg("model"), py::arg("catalog"), py::arg("rate"), py::arg("fastest"),
-          py::arg("part_masses"));
+          py::arg("part_masses"), py::arg("top"), py::arg("rank"), py::arg("payload_map"), py::arg("payload_offset"));
   mod.def("size_json", &size_json, py::arg("model"), py::arg("catalog"), py::arg("rate"), py::arg("top"),
           py::arg("part_masses"));
   mod.def("evaluate", &evaluate, py::arg("model"), py::arg("states"), py::arg("payload"));

@@ -108,10 +108,16 @@ json run_command(const std::string& command, const std::string& text, const std:
     const double rate = parse_rate(option(o, "rate", "100 Hz"), "gantry cycle");
     const CyclePlan plan = plan_cycle(model);
     const LoadHistory history = compute_load_history(model, plan, rate);
-    out["output"] = format_history(model, plan, history, rate, Format::json);
-    out["summary"] = format_cycle_summary(model, plan, history, Format::json);
+    // the motors' speed, torque, current and power where the drive train is named, as gantry cycle
+    std::vector<MotorCycle> motors;
     add_warnings(warnings, history.warnings);
-    if (names_components(model)) add_warnings(warnings, drive_limit_warnings(model, catalogs_for(""), history));
+    if (names_components(model)) {
+      const CatalogSet catalogs = catalogs_for("");
+      add_warnings(warnings, drive_limit_warnings(model, catalogs, history));
+      motors = motor_cycle(model, catalogs, history);
+    }
+    out["output"] = format_history(model, plan, history, rate, Format::json, motors);
+    out["summary"] = format_cycle_summary(model, plan, history, Format::json, motors);
   } else if (command == "size") {
     SizeCliOptions zo;
     zo.format = "json";

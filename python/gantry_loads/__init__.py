@@ -89,11 +89,17 @@ def cycle(model, rate=1000):
     return d
 
 
-def design(model, catalog=None, rate=1000, fastest=False, part_masses=True):
-    """`gantry design --format json` as a dict: the design the sizing settles on (d["designs"]),
-    its performance (payload capacity, reachable speeds and accelerations) and, with fastest=True,
-    its fastest cycle (d["fastest"])."""
-    return _json.loads(_core.design_json(model, str(catalog or ""), _rate_text(rate), bool(fastest), bool(part_masses)))
+def design(model, catalog=None, rate=1000, fastest=False, part_masses=True, top=5, rank=None, payload_map=0,
+           payload_offset=0.1):
+    """`gantry design --format json` as a dict: the passing designs best first (d["designs"], at
+    most `top`, ranked by rank="mass" or "price", by default price where every searched row has
+    one), the first one's performance (payload capacity, reachable speeds and accelerations with
+    and without the payload, with payload_map=N its capacity over an N x N grid of centre-of-mass
+    offsets within +-payload_offset metres) and, with fastest=True, its fastest cycle."""
+    if rank not in (None, "mass", "price"):
+        raise ValueError(f"rank={rank!r}: expected None, 'mass' or 'price'")
+    return _json.loads(_core.design_json(model, str(catalog or ""), _rate_text(rate), bool(fastest), bool(part_masses),
+                                         int(top), rank or "", int(payload_map), float(payload_offset)))
 
 
 def size(model, catalog=None, rate=1000, top=5, part_masses=True):

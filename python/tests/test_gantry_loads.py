@@ -318,6 +318,18 @@ def test_design_equals_cli_json(cli, source_dir):
     assert got["performance"]["payload_capacity_kg"] > 5
 
 
+def test_design_options_equal_the_cli_flags(cli, source_dir):
+    path = str(source_dir / "examples" / "sized_pick_place.toml")
+    got = gl.design(gl.load(path), top=2, rank="mass", payload_map=2, payload_offset=0.02)
+    want = cli("design", path, "--top", "2", "--rank", "mass", "--payload-map", "2", "--payload-offset", "20 mm",
+               "--format", "json", ok=(0, 1))
+    assert_same(got, want)
+    assert got["ranked_by"] == "mass"
+    assert len(got["performance"]["payload_map"]["capacity_kg"]) == 2
+    with pytest.raises(ValueError, match="rank='cheapest'"):
+        gl.design(gl.load(path), rank="cheapest")
+
+
 # --- the example script -----------------------------------------------------------------------
 
 

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <limits>
+#include <queue>
 
 #include "checks.hpp"
 #include "gantry/core/error.hpp"
@@ -146,7 +148,9 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
                           const CyclePlan& plan, const LoadHistory& history, bool passing_only, bool prune,
                           const MotorCurves* curves, Take take,
                           const std::function<bool(const CatalogRow&)>& stop_before = {},
-                          const std::string& cost_column = "") {
+                          const std::string& cost_column = "",
+                          const std::function<bool(const std::optional<double>&)>& skip_cost = {},
+                          const std::vector<std::array<size_t, 3>>* order = nullptr) {
   GANTRY_THROW_UNLESS(k >= 0 && k < model.n_axes(), "no such axis");
   // a screw or belt axis keeps its screw or belt; a rack axis searches the racks too
   const bool linear = model.axes[k].kind == AxisKind::linear && !base.screw && !base.belt;
@@ -156,32 +160,46 @@ void for_each_combination(const Model& model, int k, const DriveTrainSpec& base,
   // the exact screen (drive_check.hpp): a train it rejects fails a check for sure
   const std::optional<DriveScreen> screen =
       passing_only && prune ? std::optional<DriveScreen>(drive_screen(model, k, envelope, history)) : std::nullopt;
-  for (const CatalogRow& m : motors.rows) {
-    if (stop_before && stop_before(m)) return;
-    for (const CatalogRow& g : gearboxes.rows)
-      for (size_t r = 0; r < n_racks; ++r) {
-        DriveTrainSpec s = base;
-        s.motor = motor_rating(m, curves);
-        s.gearbox = gearbox_rating(g);
-        s.pinion = linear ? std::optional<PinionRating>(pinion_rating(racks->rows[r], factors)) : std::nullopt;
-        if (passing_only && prune && train_top_speed(model, k, s) < model.axes[k].v_max) continue;
-        if (screen && screened_out(*screen, model, k, s)) continue;
-        DriveCandidate c;
-        c.motor = m.id, c.gearbox = g.id, c.pinion = linear ? racks->rows[r].id : "";
-        if (!cost_column.empty()) c.cost = train_cost(cost_column, m, g, linear ? &racks->rows[r] : nullptr);
-        c.verdicts = check_drive_train(model, k, s, envelope, plan, history);
-        // a train must hold the load cases too (an emergency stop, a crash load)
-        for (const LoadCase& lc : model.load_cases) add_load_case_checks(model, k, lc, nullptr, &s, c.verdicts);
-        c.margin = std::numeric_limits<double>::infinity();
-        bool pass = true;
-        for (const ComponentVerdict& v : c.verdicts) {
-          pass = pass && v.pass();
-          for (const ComponentCheck& ch : v.checks)
-            if (sizing_detail::governs(ch, c.margin))
-              c.margin = ch.margin, c.governing = std::string(to_string(v.kind)) + "." + ch.check;
-        }
-        take(std::move(c), pass, s.motor.rated_torque);
+  // the combinations in the order given, or motor by motor
+  std::vector<std::array<size_t, 3>> all;
+  if (!order)
+    for (size_t mi = 0; mi < motors.rows.size(); ++mi)
+      for (size_t gi = 0; gi < gearboxes.rows.size(); ++gi)
+        for (size_t r = 0; r < n_racks; ++r) all.push_back({mi, gi, r});
+  const std::vector<std::array<size_t, 3>>& combos = order ? *order : all;
+  size_t last_motor = std::numeric_limits<size_t>::max();
+  for (const std::array<size_t, 3>& ix : combos) {
+    const CatalogRow& m = motors.rows[ix[0]];
+    const CatalogRow& g = gearboxes.rows[ix[1]];
+    const size_t r = ix[2];
+    if (ix[0] != last_motor && stop_before && stop_before(m)) return;
+    last_motor = ix[0];
+    {
+      std::optional<double> cost;
+      if (!cost_column.empty()) cost = train_cost(cost_column, m, g, linear ? &racks->rows[r] : nullptr);
+      if (skip_cost && skip_cost(cost)) continue;
+      DriveTrainSpec s = base;
+      s.motor = motor_rating(m, curves);
+      s.gearbox = gearbox_rating(g);
+      s.pinion = linear ? std::optional<PinionRating>(pinion_rating(racks->rows[r], factors)) : std::nullopt;
+      if (passing_only && prune && train_top_speed(model, k, s) < model.axes[k].v_max) continue;
+      if (screen && screened_out(*screen, model, k, s)) continue;
+      DriveCandidate c;
+      c.motor = m.id, c.gearbox = g.id, c.pinion = linear ? racks->rows[r].id : "";
+      c.cost = cost;
+      c.verdicts = check_drive_train(model, k, s, envelope, plan, history);
+      // a train must hold the load cases too (an emergency stop, a crash load)
+      for (const LoadCase& lc : model.load_cases) add_load_case_checks(model, k, lc, nullptr, &s, c.verdicts);
+      c.margin = std::numeric_limits<double>::infinity();
+      bool pass = true;
+      for (const ComponentVerdict& v : c.verdicts) {
+        pass = pass && v.pass();
+        for (const ComponentCheck& ch : v.checks)
+          if (sizing_detail::governs(ch, c.margin))
+            c.margin = ch.margin, c.governing = std::string(to_string(v.kind)) + "." + ch.check;
       }
+      take(std::move(c), pass, s.motor.rated_torque);
+    }
   }
 }
 
@@ -223,9 +241,20 @@ std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const
     const std::optional<double> v = m.get(column);
     return v ? *v : std::numeric_limits<double>::infinity();
   };
-  if (early)
+  // ranked by a cost, the gearboxes and racks go cheapest first too: the cheap passing trains are
+  // found first, and the dearer ones skipped unchecked (skip_cost below)
+  Catalog order_g = gearboxes, order_r = racks ? *racks : Catalog{};
+  const auto cheapest_first = [&](Catalog& c) {
+    std::stable_sort(c.rows.begin(), c.rows.end(), [&](const CatalogRow& a, const CatalogRow& b) {
+      return a.get(column).value_or(std::numeric_limits<double>::infinity()) <
+             b.get(column).value_or(std::numeric_limits<double>::infinity());
+    });
+  };
+  if (early) {
     std::stable_sort(order_m.rows.begin(), order_m.rows.end(),
                      [&](const CatalogRow& a, const CatalogRow& b) { return key(a) < key(b); });
+    if (!column.empty()) cheapest_first(order_g), cheapest_first(order_r);
+  }
   const auto stop_before = [&](const CatalogRow& m) {
     if (!early || static_cast<int>(passing.size()) < top) return false;
     if (column.empty()) {
@@ -241,14 +270,43 @@ std::vector<DriveCandidate> search_drive_trains(const Model& model, int k, const
     const std::optional<double> own = m.get(column);
     return !own || *own + *least_rest > costs[static_cast<size_t>(top - 1)];
   };
+  // and, ranked by a cost, a train that costs more than the top-th passing one is not checked: it
+  // cannot rank among the top (the costs of the `top` cheapest passing trains in a max-heap)
+  std::priority_queue<double> cheapest;
+  const auto skip_cost = [&](const std::optional<double>& cost) {
+    if (!early || column.empty() || static_cast<int>(cheapest.size()) < top) return false;
+    return !cost || *cost > cheapest.top();
+  };
+  // ranked by a cost, every combination in the order of its cost (those lacking it last): the
+  // cheapest passing trains come first, and once `top` of them are found the rest are skipped
+  std::vector<std::array<size_t, 3>> by_cost;
+  if (early && !column.empty()) {
+    const size_t nr = linear ? order_r.rows.size() : 1;
+    std::vector<std::pair<double, std::array<size_t, 3>>> keyed;
+    for (size_t mi = 0; mi < order_m.rows.size(); ++mi)
+      for (size_t gi = 0; gi < order_g.rows.size(); ++gi)
+        for (size_t r = 0; r < nr; ++r) {
+          const std::optional<double> c =
+              train_cost(column, order_m.rows[mi], order_g.rows[gi], linear ? &order_r.rows[r] : nullptr);
+          keyed.push_back({c ? *c : std::numeric_limits<double>::infinity(), {mi, gi, r}});
+        }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& kc : keyed) by_cost.push_back(kc.second);
+  }
   for_each_combination(
-      model, k, base, early ? order_m : motors, gearboxes, racks, envelope, plan, history, true, prune, curves,
+      model, k, base, early ? order_m : motors, early ? order_g : gearboxes, early && racks ? &order_r : racks,
+      envelope, plan, history, true, prune, curves,
       [&](DriveCandidate c, bool pass, double rated_torque) {
         if (!pass) return;
+        if (c.cost) {
+          cheapest.push(*c.cost);
+          if (static_cast<int>(cheapest.size()) > top) cheapest.pop();
+        }
         passing.push_back(std::move(c));
         rated.push_back(rated_torque);
       },
-      stop_before, column);
+      column.empty() ? std::function<bool(const CatalogRow&)>(stop_before) : std::function<bool(const CatalogRow&)>(),
+      column, skip_cost, by_cost.empty() ? nullptr : &by_cost);
   std::vector<size_t> order(passing.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), before);

@@ -291,7 +291,7 @@ std::optional<DriveTrainSpec> size_drive(const Model& model, int k, const Catalo
   const bool all_named = c.motor && c.gearbox && (!linear || c.pinion);
   if (!all_named) {
     out.candidates = search_drive_trains(model, k, base, motors, gearboxes, linear ? &racks : nullptr, env, plan,
-                                         history, options.top, true, options.ranking, curves);
+                                         history, options.top, options.prune, options.ranking, curves);
     out.notes.push_back(
         fmt::format("drive train: {} of the motor x gearbox{} combinations pass (ranked by {}, then the margin){}",
                     out.candidates.size(), linear ? " x pinion" : "",

@@ -61,6 +61,7 @@ using SizingResult = RobotSizing;
 struct SizingOptions {
   int top = 5;                                  // candidates listed per axis (all when <= 0)
   PartRanking ranking = PartRanking::smallest;  // how the guide and the drive train are chosen
+  bool prune = true;  // false: the drive-train search checks every combination (benchmarks, tests)
 };
 
 // The cycle used when a scenario describes none: every axis from the start of its range to its end
