@@ -75,3 +75,8 @@ add_test(NAME example_structure_axis
          COMMAND gantry loads ${CMAKE_CURRENT_SOURCE_DIR}/structure_axis.toml --accel "X=5 m/s^2")
 set_tests_properties(example_structure_axis PROPERTIES PASS_REGULAR_EXPRESSION
                      "Z +600\\.0 +-0\\.0857 +0\\.0000 +0\\.0000 +37\\.8")
+# gantry design from requirements: the cycle scaled to the required 6 s at f = 0.75 of the axes'
+# accelerations, and X's pinion force at that acceleration (the file's comment derives both)
+add_test(NAME example_transfer_design COMMAND gantry design ${CMAKE_CURRENT_SOURCE_DIR}/transfer_design.toml --top 2)
+set_tests_properties(example_transfer_design PROPERTIES PASS_REGULAR_EXPRESSION
+                     "2 designs, ranked by mass\nsized on the cycle scaled to the required 6 s: accelerations at 0\\.75 of the axes' \\(the least that meet it\\), 5\\.4 s at their own limits.*tangential_force_N +202\\.7")

@@ -107,9 +107,9 @@ json design_json(const Model& model, const DesignResult& d) {
       {"payload_capacity_kg", d.performance.payload_capacity ? json(*d.performance.payload_capacity) : json(nullptr)},
       {"axes", axes},
       {"payload_map", map}};
-  return {{"scenario", model.name}, {"requirements", req}, {"ranked_by", to_string(d.ranking)},
-          {"designs", designs},     {"fastest", fastest},  {"performance", performance},
-          {"notes", d.notes}};
+  return {{"scenario", model.name},     {"requirements", req}, {"ranked_by", to_string(d.ranking)},
+          {"designs", designs},         {"fastest", fastest},  {"cycle_scaling", scaling},
+          {"performance", performance}, {"notes", d.notes}};
 }
 
 std::string design_table(const Model& model, const DesignResult& d) {

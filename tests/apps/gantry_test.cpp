@@ -1555,6 +1555,15 @@ TEST_F(CliTest, PayloadMapInTheDesignAndTheReport) {
     // without the payload an axis reaches at least the acceleration it reaches with it
     EXPECT_GE(a["a_max_reachable_payload_off"].get<double>(), a["a_max_reachable"].get<double>()) << axis;
   }
+  // with a required cycle time, the scaling: examples/transfer_design.toml derives f = 0.75
+  const json t = run_json("design " + shell_quote((kSourceDir / "examples" / "transfer_design.toml").string()) +
+                          " --top 1 --format json");
+  ASSERT_TRUE(t["cycle_scaling"].is_object());
+  EXPECT_TRUE(t["cycle_scaling"]["feasible"].get<bool>());
+  EXPECT_NEAR(t["cycle_scaling"]["acceleration_fraction"].get<double>(), 0.75, 1e-8);
+  EXPECT_NEAR(t["cycle_scaling"]["at_limits_s"].get<double>(), 5.4, 1e-9);
+  EXPECT_NEAR(t["cycle_scaling"]["moves"][2]["a_max"]["X"].get<double>(), 3, 1e-8);
+  EXPECT_TRUE(t["cycle_scaling"]["reason"].is_null());
   const Result r = run("report " + scenario + " --payload-map 2 -o " + q("map.html"));
   EXPECT_EQ(r.code, 0) << r.err;
   const std::string html = read_text(file("map.html"));
@@ -1571,8 +1580,9 @@ TEST_F(CliTest, PayloadMapInTheDesignAndTheReport) {
 TEST_F(CliTest, DesignJsonHasTheContractKeys) {
   const std::string scenario = shell_quote((kSourceDir / "examples" / "screw_axis.toml").string());
   const json j = run_json("design " + scenario + " --fastest --format json");
-  for (const char* key : {"scenario", "requirements", "designs", "fastest", "performance"})
+  for (const char* key : {"scenario", "requirements", "designs", "fastest", "cycle_scaling", "performance"})
     EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["cycle_scaling"].is_null());  // no required cycle time
   ASSERT_GE(j["designs"].size(), 1u);
   ASSERT_LE(j["designs"].size(), 5u);  // --top's default
   EXPECT_EQ(j["ranked_by"], "mass");
