@@ -16,6 +16,7 @@
 #include "gantry/sizing/design.hpp"
 #include "gantry/sizing/motor_cycle.hpp"
 #include "gantry/sizing/size_robot.hpp"
+#include "gantry/structure/deflection.hpp"
 
 namespace gantry {
 namespace {
@@ -208,6 +209,45 @@ std::string envelope_section(const Model& m, const Envelope& env) {
     for (const std::string& w : env.warnings) s += "<li>" + esc(w) + "</li>";
     s += "</ul>\n";
   }
+  return s;
+}
+
+// The members' deflection of the tool point, first frequencies and settling (paper step 10) at the
+// worst state of worst_deflection's sweep (gantry/structure/deflection.hpp), as gantry loads gives
+// them at that state.
+std::string structure_section(const Model& m) {
+  if (!has_structure(m)) return "";
+  const WorstDeflection w = worst_deflection(m);
+  const StructureResponse r = structure_response(m, w.state);
+  const bool settle = m.requirements && m.requirements->settle_to > 0;
+  const auto mm = [](const Vector3& v) {
+    return fmt::format("[{:.4f}, {:.4f}, {:.4f}]", v.x() * 1e3, v.y() * 1e3, v.z() * 1e3);
+  };
+  std::string s = "<h2>Structure: deflection of the tool point, frequencies, settling (paper step 10)</h2>\n";
+  s += fmt::format(
+      "<p>The members' largest displacement of the tool point is {:.4f} mm, over {} states (each axis at its "
+      "range's ends and middle, at rest or at &plusmn;its largest acceleration, payload on and off: exact in the "
+      "accelerations, not between the positions swept), at <code>{}</code>. Each member there:</p>\n",
+      w.total * 1e3, w.states, esc(loads_arguments(m, w.state)));
+  std::vector<std::vector<std::string>> rows;
+  for (int k = 0; k < m.n_axes(); ++k) {
+    const MemberResponse& a = r.axis[static_cast<size_t>(k)];
+    if (!a.present) continue;
+    std::vector<std::string> row = {m.axes[k].name, fmt::format("{:.1f}", a.length * 1e3), mm(a.tool_W),
+                                    fmt::format("{:.4f}", a.tool_W.norm() * 1e3),
+                                    std::isfinite(a.first_Hz) ? fmt::format("{:.1f}", a.first_Hz) : "&infin;"};
+    if (settle) row.push_back(std::isfinite(a.settling_s) ? fmt::format("{:.3f}", a.settling_s) : "&infin;");
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> head = {"axis", "length [mm]", "tool displacement [x, y, z] mm", "|d| [mm]",
+                                   "first frequency [Hz]"};
+  if (settle) head.push_back(fmt::format("settling to {:g} mm [s]", m.requirements->settle_to * 1e3));
+  s += table(head, rows, 2);
+  s += fmt::format(
+      "<p class=\"note\">Frequencies by Rayleigh's quotient with the carried masses lumped at their points; "
+      "settling of the inertial part of the deflection released at the end of a move, with the assumed damping "
+      "ratio {:g} (docs/theory.md, \"Members\"). The sum over the members is {} mm.</p>\n",
+      r.damping, mm(r.total_W));
   return s;
 }
 
@@ -431,6 +471,7 @@ std::string report_html(const Model& scenario, const CatalogSet& catalogs, const
   page += scheme_section(model, state, data);
   page += loads_section(model, state, data);
   page += envelope_section(with_parts, env);
+  page += structure_section(with_parts);
   page += cycle_section(with_parts, plan, history, default_cycle);
   // the motors of the design, named as if the scenario named them, over the same history
   page += motor_curves_section(with_parts, motor_cycle(with_named_parts(with_parts, sized.sizing), catalogs, history));

@@ -58,6 +58,21 @@ TEST(Report, HoldsEverySectionWithItsValues) {
             std::string::npos);
 }
 
+// The structure section on examples/structure_axis.toml, whose comment derives by hand the
+// cantilever's F L^3 / 3EI = 0.0857 mm under X's 5 m/s^2 and its first frequency 37.8 Hz
+TEST(Report, ShowsTheMembersDeflectionAndFrequency) {
+  const std::string html = report_html(
+      load_scenario_file(std::string(GANTRY_SOURCE_DIR) + "/examples/structure_axis.toml"), shipped_catalogs());
+  const size_t at = html.find("<h2>Structure: deflection of the tool point");
+  ASSERT_NE(at, std::string::npos);
+  const std::string section = html.substr(at, html.find("<h2>", at + 4) - at);
+  EXPECT_NE(section.find("largest displacement of the tool point is 0.0857 mm"), std::string::npos) << section;
+  EXPECT_NE(section.find("<td>37.8</td>"), std::string::npos) << section;
+  EXPECT_NE(section.find("--accel X=5m/s^2"), std::string::npos) << section;
+  // a scenario without [axis.structure] has no such section
+  EXPECT_EQ(fp4_report().find("<h2>Structure"), std::string::npos);
+}
+
 TEST(Report, IsSelfContained) {
   const std::string& html = fp4_report();
   EXPECT_EQ(html.find("<script"), std::string::npos);
