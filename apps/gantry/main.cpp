@@ -68,7 +68,11 @@ int run_envelope(const EnvelopeCliOptions& o) {
   gantry::EnvelopeOptions eo;
   eo.tolerance = o.tolerance;
   const gantry::Envelope env = gantry::compute_envelope(model, eo);
-  emit(gantry::format_envelope(model, env, format_of(o.format), o.file), o.output);
+  // the members' worst deflections and frequencies, where axes have [axis.structure]
+  const std::optional<gantry::WorstDeflection> structure =
+      gantry::has_structure(model) ? std::optional<gantry::WorstDeflection>(gantry::worst_deflection(model))
+                                   : std::nullopt;
+  emit(gantry::format_envelope(model, env, format_of(o.format), o.file, structure ? &*structure : nullptr), o.output);
   std::vector<std::string> warnings = diag.warnings;
   add_warnings(warnings, env.warnings);
   print_warnings(warnings);

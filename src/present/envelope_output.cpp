@@ -203,14 +203,64 @@ std::string loads_command(const Model& model, const State& s, const std::string&
   return "gantry loads " + (scenario.empty() ? std::string() : shell_word(scenario) + " ") + loads_arguments(model, s);
 }
 
-std::string format_envelope(const Model& model, const Envelope& envelope, Format format, const std::string& scenario) {
+namespace {
+
+// the members' worst deflections and lowest frequencies (issue 19), as JSON
+json structure_envelope_json(const Model& model, const WorstDeflection& w, const std::string& scenario) {
+  json deflection = json::object(), frequency = json::object();
+  const auto at = [&](const State& s) {
+    return json{{"at", configuration_json(model, s)}, {"command", loads_command(model, s, scenario)}};
+  };
+  json total = at(w.state);
+  total["max_mm"] = w.total * 1e3;
+  deflection["total"] = total;
+  for (int k = 0; k < model.n_axes(); ++k) {
+    const size_t i = static_cast<size_t>(k);
+    if (!model.axes[k].structure || i >= w.axis_max.size()) continue;
+    json d = at(w.axis_max_at[i]);
+    d["max_mm"] = w.axis_max[i] * 1e3;
+    deflection[model.axes[k].name] = d;
+    json f = at(w.axis_min_Hz_at[i]);
+    f["min_Hz"] = std::isfinite(w.axis_min_Hz[i]) ? json(w.axis_min_Hz[i]) : json(nullptr);
+    frequency[model.axes[k].name] = f;
+  }
+  return {{"deflection", deflection},
+          {"frequency", frequency},
+          {"states", w.states},
+          {"exact",
+           "in the accelerations (the deflection is affine in them at a pose); in the positions at the points "
+           "swept: each axis at its range's ends and middle"}};
+}
+
+}  // namespace
+
+std::string format_envelope(const Model& model, const Envelope& envelope, Format format, const std::string& scenario,
+                            const WorstDeflection* structure) {
   switch (format) {
-    case Format::json:
-      return envelope_json(model, envelope, scenario).dump(2) + "\n";
+    case Format::json: {
+      json j = envelope_json(model, envelope, scenario);
+      if (structure) j["structure"] = structure_envelope_json(model, *structure, scenario);
+      return j.dump(2) + "\n";
+    }
     case Format::csv:
       return envelope_csv(model, envelope);
-    case Format::table:
-      return envelope_table(model, envelope);
+    case Format::table: {
+      std::string t = envelope_table(model, envelope);
+      if (structure) {
+        t += fmt::format("\nstructure (each axis at its range's ends and middle, {} states):\n", structure->states);
+        t += fmt::format("  tool point displaced at most {:.4f} mm by the members: {}\n", structure->total * 1e3,
+                         loads_arguments(model, structure->state));
+        for (int k = 0; k < model.n_axes(); ++k) {
+          const size_t i = static_cast<size_t>(k);
+          if (!model.axes[k].structure || i >= structure->axis_max.size()) continue;
+          t +=
+              fmt::format("  {}: at most {:.4f} mm ({}); first frequency at least {:.4g} Hz ({})\n", model.axes[k].name,
+                          structure->axis_max[i] * 1e3, loads_arguments(model, structure->axis_max_at[i]),
+                          structure->axis_min_Hz[i], loads_arguments(model, structure->axis_min_Hz_at[i]));
+        }
+      }
+      return t;
+    }
   }
   return {};
 }

@@ -201,6 +201,10 @@ WorstDeflection worst_deflection(const Model& model) {
   long poses = 1, signs = 1;
   for (int k = 0; k < n; ++k) poses *= 3, signs *= 2;
   State s = State::rest(model);
+  out.axis_max.assign(static_cast<size_t>(n), 0.0);
+  out.axis_max_at.assign(static_cast<size_t>(n), s);
+  out.axis_min_Hz.assign(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  out.axis_min_Hz_at.assign(static_cast<size_t>(n), s);
   for (int payload = 1; payload >= 0; --payload) {
     s.payload = payload != 0;
     for (long p = 0; p < poses; ++p) {
@@ -222,6 +226,12 @@ WorstDeflection worst_deflection(const Model& model) {
         const StructureResponse r = member_deflections(model, data, s);
         ++out.states;
         if (r.total_W.norm() > out.total) out.total = r.total_W.norm(), out.state = s;
+        for (size_t k = 0; k < r.axis.size(); ++k) {
+          const MemberResponse& m = r.axis[k];
+          if (!m.present) continue;
+          if (m.tool_W.norm() > out.axis_max[k]) out.axis_max[k] = m.tool_W.norm(), out.axis_max_at[k] = s;
+          if (m.first_Hz < out.axis_min_Hz[k]) out.axis_min_Hz[k] = m.first_Hz, out.axis_min_Hz_at[k] = s;
+        }
         if (!(band > 0)) continue;
         for (size_t k = 0; k < r.axis.size(); ++k) {
           const MemberResponse& m = r.axis[k];

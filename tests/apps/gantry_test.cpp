@@ -809,6 +809,29 @@ TEST_F(CliTest, BoundsChooseTheRangesAndTheEnvelopeNamesThem) {
   EXPECT_NE(table.out.find("gripper.mass high"), std::string::npos);
 }
 
+// gantry envelope on a scenario with [axis.structure]: each member's worst deflection of the tool
+// point and its lowest frequency, with the configuration, on the structure example whose comment
+// derives F L^3 / 3EI = 100 N * 0.6^3 / (3 * 210 GPa * 4e5 mm^4) = 0.0857 mm and 37.8 Hz
+TEST_F(CliTest, EnvelopeGivesTheMembersWorstDeflection) {
+  const std::string scenario = shell_quote((kSourceDir / "examples" / "structure_axis.toml").string());
+  const json j = run_json("envelope " + scenario + " --format json");
+  ASSERT_TRUE(j.contains("structure"));
+  const json& z = j["structure"]["deflection"]["Z"];
+  EXPECT_NEAR(z["max_mm"].get<double>(), 100 * 0.216 / (3 * 210e9 * 4e-7) * 1e3, 1e-12);
+  EXPECT_EQ(z["at"]["accel"]["X"].get<double>() * z["at"]["accel"]["X"].get<double>(), 25);
+  EXPECT_NEAR(j["structure"]["frequency"]["Z"]["min_Hz"].get<double>(), 37.78, 0.01);
+  EXPECT_NEAR(j["structure"]["deflection"]["total"]["max_mm"].get<double>(), z["max_mm"].get<double>(), 1e-15);
+  // the command reproduces it: gantry loads there gives the same deflection
+  const std::string command = z["command"].get<std::string>();
+  const json at = run_json(command.substr(std::string("gantry ").size()) + " --format json");
+  EXPECT_NEAR(
+      std::hypot(at["deflection"]["Z"]["tool_mm"][0].get<double>(), at["deflection"]["Z"]["tool_mm"][1].get<double>(),
+                 at["deflection"]["Z"]["tool_mm"][2].get<double>()),
+      z["max_mm"].get<double>(), 1e-12);
+  // no structure, no key
+  EXPECT_FALSE(run_json("envelope --format json").contains("structure"));
+}
+
 TEST_F(CliTest, EnvelopeTableCsvAndErrors) {
   const Result t = run("envelope");
   EXPECT_EQ(t.code, 0) << t.err;

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -104,9 +106,8 @@ TEST(Deflection, ALoadOffTheColumnsAxisTwistsAndBendsIt) {
   EXPECT_NEAR(r.axis[1].tool_W.y(), -0.1 * kMass * kG * L * L / (2 * kE * kI), 1e-12);
 }
 
-TEST(Deflection, SimplySupportedSpanWithItsCarriageInTheMiddleIsFL3Over48EI) {
-  // a Y beam of 2 m between X's carriages; Y's carriage (40 kg) in the middle of its travel
-  const std::string text = R"(name = "span"
+// a Y beam of 2 m between X's carriages; Y's carriage (40 kg) travels along it
+const char* kSpan = R"(name = "span"
 [[axis]]
 name = "X"
 direction = [1, 0, 0]
@@ -135,7 +136,10 @@ axis = "Y"
 mass = "40 kg"
 com = ["0 mm", "0 mm", "0 mm"]
 )";
-  const Model m = compile_scenario(text, "span.toml");
+
+TEST(Deflection, SimplySupportedSpanWithItsCarriageInTheMiddleIsFL3Over48EI) {
+  // Y's carriage in the middle of its travel
+  const Model m = compile_scenario(kSpan, "span.toml");
   const double L = 2, EIx = kE * 2e-6, EIz = kE * 3e-6;
   State s = State::rest(m);
   s.a = {3, 0};
@@ -168,6 +172,33 @@ TEST(Deflection, WorstOverTheSweepIsTheLongestColumnAtFullAcceleration) {
   EXPECT_NEAR(w.total, kMass * 5 * 0.216 / (3 * kE * 2e-7), 1e-12);
   EXPECT_NEAR(w.state.q[1], 0, 1e-15);
   EXPECT_EQ(w.states, 9 * 4 * 2);
+}
+
+// Each member's worst over the sweep (gantry envelope's structure) against a dense sweep of its
+// positions: the span's deflection and its lowest frequency peak with the carriage in the middle,
+// which the sweep's three points per axis hold.
+TEST(Deflection, EachMembersWorstAgainstADenseSweep) {
+  const Model m = compile_scenario(kSpan, "span.toml");
+  const WorstDeflection w = worst_deflection(m);
+  double dmax = 0, fmin = std::numeric_limits<double>::infinity();
+  State s = State::rest(m);
+  for (const bool payload : {true, false})
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 40; ++j)
+        for (const double ax : {-5.0, 5.0})
+          for (const double ay : {-4.0, 4.0}) {
+            s.payload = payload, s.q = {0.5 * i, -0.8 + 0.04 * j}, s.a = {ax, ay};
+            const MemberResponse y = structure_response(m, s).axis[1];
+            dmax = std::max(dmax, y.tool_W.norm()), fmin = std::min(fmin, y.first_Hz);
+          }
+  ASSERT_EQ(w.axis_max.size(), 2u);
+  EXPECT_NEAR(w.axis_max[1], dmax, 1e-15);
+  EXPECT_NEAR(w.axis_min_Hz[1], fmin, 1e-9 * fmin);
+  EXPECT_NEAR(w.axis_max_at[1].q[1], 0, 1e-15);  // the carriage in the middle
+  EXPECT_EQ(w.axis_max[0], 0);                   // X has no member
+  // the closed form there: the carriage's weight and X's 5 m/s^2, F L^3 / 48 EI in each plane
+  const double L = 2, wz = 40 * kG * L * L * L / (48 * kE * 2e-6), wx = 40 * 5 * L * L * L / (48 * kE * 3e-6);
+  EXPECT_NEAR(w.axis_max[1], std::hypot(wz, wx), 1e-12);
 }
 
 }  // namespace

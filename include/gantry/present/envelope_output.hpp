@@ -5,6 +5,7 @@
 
 #include "gantry/loads/envelope.hpp"
 #include "gantry/present/output.hpp"
+#include "gantry/structure/deflection.hpp"
 
 namespace gantry {
 
@@ -26,7 +27,10 @@ std::string bounds_arguments(const Model& model, const std::vector<Bound>& bound
 // The envelope as a table, JSON or CSV. `max` and `min` are the proven bounds (Extreme::bound),
 // the attained values and their configurations beside them; `scenario` (the file's path, empty
 // for the embedded reference) goes into the ready commands.
+// With `structure` (worst_deflection of a model with [axis.structure]), JSON gains `structure
+// {deflection.{total, <axis>}.{max_mm, at, command}, frequency.<axis>.{min_Hz, at, command}, states,
+// exact}` and the table its lines; the CSV is the quantities' only.
 std::string format_envelope(const Model& model, const Envelope& envelope, Format format,
-                            const std::string& scenario = {});
+                            const std::string& scenario = {}, const WorstDeflection* structure = nullptr);
 
 }  // namespace gantry

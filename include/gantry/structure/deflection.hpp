@@ -75,6 +75,13 @@ struct WorstDeflection {
   int settling_axis = -1;  // the member that settles last, -1 without settle_to
   State settling_state;
   long states = 0;  // swept
+  // per axis (n_axes; 0, rest and infinity for an axis without [axis.structure]): the largest
+  // displacement of the tool point its member causes and where, and its lowest first frequency
+  // and where
+  std::vector<double> axis_max;
+  std::vector<State> axis_max_at;
+  std::vector<double> axis_min_Hz;
+  std::vector<State> axis_min_Hz_at;
 };
 WorstDeflection worst_deflection(const Model& model);
 
