@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "gantry/draw/scheme.hpp"
 #include "gantry/loads/envelope.hpp"
@@ -17,6 +19,7 @@
 #include "gantry/sizing/motor_cycle.hpp"
 #include "gantry/sizing/size_robot.hpp"
 #include "gantry/structure/deflection.hpp"
+#include "gantry/structure/vibration.hpp"
 
 namespace gantry {
 namespace {
@@ -215,7 +218,80 @@ std::string envelope_section(const Model& m, const Envelope& env) {
 // The members' deflection of the tool point, first frequencies and settling (paper step 10) at the
 // worst state of worst_deflection's sweep (gantry/structure/deflection.hpp), as gantry loads gives
 // them at that state.
-std::string structure_section(const Model& m) {
+// The tool point's residual vibration on each member (paper step 10): the member's first mode as a
+// single degree of freedom carried by each axis across it (vibration.hpp), after the last move of
+// that axis before the place (the cycle's first place, else its end), free from there:
+// x(t) = e^(-zeta w t) (x0 cos w_d t + (v0 + zeta w x0) / w_d sin w_d t), with the settling band.
+std::string vibration_chart(const Model& m, const CyclePlan& plan) {
+  size_t place = plan.steps.empty() ? 0 : plan.steps.size() - 1;
+  for (size_t i = 0; i < plan.steps.size(); ++i)
+    if (plan.steps[i].payload_moving && !plan.steps[i].payload_after) {
+      place = i;
+      break;
+    }
+  const double zeta = m.requirements ? m.requirements->damping : 0.02;
+  const double band = m.requirements ? m.requirements->settle_to : 0;
+  std::vector<Series> series;
+  std::string caption;
+  double t_end = 0;
+  struct Free {
+    std::string name;
+    double x0, v0, w, wd;
+  };
+  std::vector<Free> free;
+  for (int k = 0; k < m.n_axes(); ++k) {
+    if (!m.axes[k].structure) continue;
+    for (int j = 0; j < m.n_axes(); ++j) {
+      // an axis across the member bends it
+      if (j == k || std::abs(m.axes[j].direction.dot(m.axes[k].direction)) > 0.5) continue;
+      for (size_t i = place + 1; i-- > 0;) {
+        const CycleStep& st = plan.steps[i];
+        if (st.profile[static_cast<size_t>(j)].distance() == 0) continue;
+        // the member's frequency at the end of that move, at rest
+        State s = State::rest(m);
+        cycle_state_at(m, plan, st.t0 + st.move_time, s);
+        std::fill(s.a.begin(), s.a.end(), 0.0), std::fill(s.v.begin(), s.v.end(), 0.0);
+        const MemberResponse r = structure_response(m, s).axis[static_cast<size_t>(k)];
+        if (!std::isfinite(r.first_Hz) || !(r.first_Hz > 0)) break;
+        const Oscillator o{r.first_Hz, zeta};
+        const ResidualVibration rv = residual_vibration(st.profile[static_cast<size_t>(j)], o);
+        const double w = 2 * std::numbers::pi * r.first_Hz, wd = w * std::sqrt(1 - zeta * zeta);
+        free.push_back(
+            {fmt::format("member {} across {} (move {})", m.axes[k].name, m.axes[j].name, i + 1), rv.x, rv.v, w, wd});
+        caption += fmt::format(
+            "{}member {} after move {} of {}: {:.4g} Hz, amplitude {:.4f} mm{}", caption.empty() ? "" : "; ",
+            m.axes[k].name, i + 1, m.axes[j].name, r.first_Hz, rv.amplitude * 1e3,
+            band > 0 ? fmt::format(", within {:g} mm after {:.3f} s", band * 1e3, settling_time(rv, o, band)) : "");
+        const double settle = band > 0 ? settling_time(rv, o, band) : 0;
+        t_end = std::max(t_end, std::isfinite(settle) && settle > 0 ? 1.2 * settle : 10 / r.first_Hz);
+        break;
+      }
+    }
+  }
+  if (free.empty()) return "";
+  t_end = std::max(t_end, 5 / (free.front().w / (2 * std::numbers::pi)));
+  constexpr int kSamples = 800;
+  std::vector<double> t(kSamples + 1);
+  for (int i = 0; i <= kSamples; ++i) t[static_cast<size_t>(i)] = t_end * i / kSamples;
+  for (const Free& f : free) {
+    Series sr{f.name, {}};
+    for (const double ti : t)
+      sr.y.push_back(1e3 * std::exp(-zeta * f.w * ti) *
+                     (f.x0 * std::cos(f.wd * ti) + (f.v0 + zeta * f.w * f.x0) / f.wd * std::sin(f.wd * ti)));
+    series.push_back(std::move(sr));
+  }
+  if (band > 0) {
+    series.push_back({"+band", std::vector<double>(t.size(), band * 1e3)});
+    series.push_back({"-band", std::vector<double>(t.size(), -band * 1e3)});
+  }
+  return "<figure>" +
+         line_chart_svg("Residual vibration of the tool point after the move", "time after the move [s]", "mm", t,
+                        series) +
+         "<figcaption>" + esc(caption) + " (damping ratio " + fmt::format("{:g}", zeta) +
+         " assumed)</figcaption></figure>\n";
+}
+
+std::string structure_section(const Model& m, const CyclePlan& plan) {
   if (!has_structure(m)) return "";
   const WorstDeflection w = worst_deflection(m);
   const StructureResponse r = structure_response(m, w.state);
@@ -248,7 +324,7 @@ std::string structure_section(const Model& m) {
       "settling of the inertial part of the deflection released at the end of a move, with the assumed damping "
       "ratio {:g} (docs/theory.md, \"Members\"). The sum over the members is {} mm.</p>\n",
       r.damping, mm(r.total_W));
-  return s;
+  return s + vibration_chart(m, plan);
 }
 
 std::string cycle_section(const Model& m, const CyclePlan& plan, const LoadHistory& h, bool default_cycle) {
@@ -471,7 +547,7 @@ std::string report_html(const Model& scenario, const CatalogSet& catalogs, const
   page += scheme_section(model, state, data);
   page += loads_section(model, state, data);
   page += envelope_section(with_parts, env);
-  page += structure_section(with_parts);
+  page += structure_section(with_parts, plan);
   page += cycle_section(with_parts, plan, history, default_cycle);
   // the motors of the design, named as if the scenario named them, over the same history
   page += motor_curves_section(with_parts, motor_cycle(with_named_parts(with_parts, sized.sizing), catalogs, history));

@@ -69,6 +69,19 @@ TEST(Report, ShowsTheMembersDeflectionAndFrequency) {
   EXPECT_NE(section.find("largest displacement of the tool point is 0.0857 mm"), std::string::npos) << section;
   EXPECT_NE(section.find("<td>37.8</td>"), std::string::npos) << section;
   EXPECT_NE(section.find("--accel X=5m/s^2"), std::string::npos) << section;
+  // the residual vibration after X's last move (the full-stroke cycle's return at 5 m/s^2): its
+  // settling time is the amplitude's decay e^(-zeta w t) to the 0.01 mm band
+  const std::smatch m = [&] {
+    std::smatch r;
+    std::regex_search(section, r,
+                      std::regex("member Z after move 2 of X: 37\\.78 Hz, amplitude ([0-9.]+) mm, within 0\\.01 mm "
+                                 "after ([0-9.]+) s"));
+    return r;
+  }();
+  ASSERT_EQ(m.size(), 3u) << section;
+  const double amplitude = std::stod(m[1].str()), t = std::stod(m[2].str());
+  EXPECT_NEAR(t, std::log(amplitude / 0.01) / (0.02 * 2 * M_PI * 37.7775), 2e-3);
+  EXPECT_NE(section.find("<figure><svg"), std::string::npos);  // the chart
   // a scenario without [axis.structure] has no such section
   EXPECT_EQ(fp4_report().find("<h2>Structure"), std::string::npos);
 }
