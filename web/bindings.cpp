@@ -98,7 +98,10 @@ json run_command(const std::string& command, const std::string& text, const std:
     out["output"] = render_svg(d.scene), warnings = d.warnings;
   } else if (command == "envelope") {
     const Envelope env = compute_envelope(c.model);
-    out["output"] = format_envelope(c.model, env, Format::json, file);
+    // the members' worst deflections and frequencies, as gantry envelope gives them
+    const std::optional<WorstDeflection> structure =
+        has_structure(c.model) ? std::optional<WorstDeflection>(worst_deflection(c.model)) : std::nullopt;
+    out["output"] = format_envelope(c.model, env, Format::json, file, structure ? &*structure : nullptr);
     add_warnings(warnings, env.warnings);
   } else if (command == "cycle") {
     const Model model = at_bounds(c.model, "", warnings, "gantry cycle");

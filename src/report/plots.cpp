@@ -154,7 +154,10 @@ std::string svg_open(double width, double height, const std::string& title) {
 
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                            const std::vector<double>& x, const std::vector<Series>& series) {
-  const auto [lo, hi, su] = series_range(series, y_label);
+  // (plain variables: clang 14 lets no lambda capture a structured binding)
+  const SeriesRange range = series_range(series, y_label);
+  const double lo = range.lo, hi = range.hi;
+  const ScaledUnit su = range.unit;
   // (plain values: clang 14 lets no lambda capture a structured binding)
   const std::pair<double, double> ys = padded(lo / su.factor, hi / su.factor);
   const double y0 = ys.first, y1 = ys.second;
@@ -186,7 +189,9 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});
-  const auto [lo, hi, su] = bars_range(n, min, max, unit);
+  const SeriesRange range = bars_range(n, min, max, unit);
+  const double lo = range.lo, hi = range.hi;
+  const ScaledUnit su = range.unit;
   const std::pair<double, double> xs = padded(lo / su.factor, hi / su.factor);
   const double x0 = xs.first, x1 = xs.second;
   const double height = 90 + 18 * static_cast<double>(n), L = 216, R = 662, T = 30;
@@ -281,7 +286,10 @@ std::string grid_chart_svg(const std::string& title, const std::string& x_label,
 #else
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                            const std::vector<double>& x, const std::vector<Series>& series) {
-  const auto [lo, hi, su] = series_range(series, y_label);
+  // (plain variables: clang 14 lets no lambda capture a structured binding)
+  const SeriesRange range = series_range(series, y_label);
+  const double lo = range.lo, hi = range.hi;
+  const ScaledUnit su = range.unit;
   std::vector<Series> scaled = series;
   for (Series& s : scaled)
     for (double& v : s.y) v /= su.factor;
@@ -380,7 +388,9 @@ std::string operating_points_svg(const std::string& title, const std::vector<dou
 std::string range_chart_svg(const std::string& title, const std::string& unit, const std::vector<std::string>& names,
                             const std::vector<double>& min, const std::vector<double>& max) {
   const size_t n = std::min({names.size(), min.size(), max.size()});
-  const auto [lo, hi, su] = bars_range(n, min, max, unit);
+  const SeriesRange range = bars_range(n, min, max, unit);
+  const double lo = range.lo, hi = range.hi;
+  const ScaledUnit su = range.unit;
   const double height = 90 + 18 * static_cast<double>(n);
   return plot(720, height, [&] {
     const auto [x0, x1] = padded(lo / su.factor, hi / su.factor);
